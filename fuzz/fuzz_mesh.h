@@ -89,7 +89,8 @@ int FuzzReader(const Input& input, Parse parse, Write write) {
   } catch (const Error&) {
     return 0;  // rejected with a message: the right answer to a bad file
   }
-  if (!ReportIsClean(ComputeQualityReport(mesh))) Finding("NaN or out-of-range angle in the quality report");
+  if (const QualityReport report = ComputeQualityReport(mesh); !ReportIsClean(report))
+    Finding("NaN or out-of-range angle in the quality report:", QualityReportJson(report, -1).c_str());
   const auto written = write(mesh);
   TetMesh again;
   try {

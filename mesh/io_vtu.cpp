@@ -13,6 +13,7 @@
 // arrays. The writer writes tets then triangles, an Int32 cell array "tag"
 // (tet region / triangle tag), the cell fields as Float64, and
 // "vertex_tag" point data if any tag is set.
+#include <algorithm>
 #include <charconv>
 #include <string>
 #include <vector>
@@ -173,6 +174,9 @@ MeshData ReadVtu(const std::string& path, std::string_view text) {
     }
     if (tag.name == "AppendedData") xml.Fail(tag.line, "appended data is not supported (use ascii DataArrays)");
     if (tag.name == "Piece") {
+      // A nested Piece would reset the open one, which its end tag then appends twice.
+      if (std::find(stack.begin(), stack.end(), "Piece") != stack.end())
+        xml.Fail(tag.line, "<Piece> inside another <Piece>");
       piece = Piece{};
       piece.line = tag.line;
       piece.num_points = ReadCountAttribute(xml, tag, "NumberOfPoints", text.size());

@@ -12,40 +12,57 @@
 namespace tetopt {
 namespace {
 
-// The edges p[i] - p[0] (i = 1, 2, 3) scaled by a power of two, exactly,
-// so that the largest component lies in [0.5, 1): the angles do not depend
+// v times the power of two (an exact scaling) that puts its largest
+// component in [0.5, 1); *exponent gets e with v = ldexp(result, e). A zero
+// or non-finite v is returned as it is, with e = 0.
+Eigen::Vector3d Pow2Normalized(const Eigen::Vector3d& v, int* exponent = nullptr) {
+  const double largest = v.cwiseAbs().maxCoeff();
+  int e = 0;
+  if (largest != 0.0 && std::isfinite(largest)) std::frexp(largest, &e);
+  if (exponent) *exponent = e;
+  return {std::ldexp(v[0], -e), std::ldexp(v[1], -e), std::ldexp(v[2], -e)};
+}
+
+// The edges p[i] - p[0] (i = 1, 2, 3), all scaled by one power of two so
+// that their largest component lies in [0.5, 1): the angles do not depend
 // on the scale, and products of edges can neither overflow (coordinates of
 // 1e200) nor underflow (tets of volume 1e-300). Returns the exponent of the
 // scale: the true edges are ldexp(edge, exponent).
 int ScaledEdges(const std::array<Eigen::Vector3d, 4>& p, Eigen::Vector3d e[3]) {
-  int shift = 0;  // nonzero only if the differences would overflow
+  int shift = 0;  // nonzero only if the differences could overflow
   double big = 0.0;
   for (const Eigen::Vector3d& q : p) big = std::max(big, q.cwiseAbs().maxCoeff());
   if (big > 0x1p1000) std::frexp(big, &shift);
-  for (int i = 0; i < 3; ++i) {
+  for (int i = 0; i < 3; ++i)
     for (int k = 0; k < 3; ++k) e[i][k] = std::ldexp(p[i + 1][k], -shift) - std::ldexp(p[0][k], -shift);
-  }
-  double largest = 0.0;
-  for (int i = 0; i < 3; ++i) largest = std::max(largest, e[i].cwiseAbs().maxCoeff());
-  if (largest == 0.0 || !std::isfinite(largest)) return shift;
+  const Eigen::Vector3d largest(e[0].cwiseAbs().maxCoeff(), e[1].cwiseAbs().maxCoeff(), e[2].cwiseAbs().maxCoeff());
   int exponent = 0;
-  std::frexp(largest, &exponent);
+  Pow2Normalized(largest, &exponent);
   for (int i = 0; i < 3; ++i)
     for (int k = 0; k < 3; ++k) e[i][k] = std::ldexp(e[i][k], -exponent);
   return shift + exponent;
 }
 
-// Signed volume of tet p, det[b - a, c - a, d - a] / 6, computed on scaled
-// edges: it overflows to infinity or underflows to zero, but is never NaN.
+// Signed volume of tet p, det[b - a, c - a, d - a] / 6, with each edge
+// scaled on its own (the determinant is linear in each): it overflows to
+// infinity or underflows to zero, but is never NaN.
 double SignedVolume(const std::array<Eigen::Vector3d, 4>& p) {
   Eigen::Vector3d e[3];
-  const int exponent = ScaledEdges(p, e);
-  return std::ldexp(e[0].cross(e[1]).dot(e[2]) / 6.0, 3 * exponent);
+  int exponent = 3 * ScaledEdges(p, e);
+  for (Eigen::Vector3d& edge : e) {
+    int own = 0;
+    edge = Pow2Normalized(edge, &own);
+    exponent += own;
+  }
+  return std::ldexp(e[0].cross(e[1]).dot(e[2]) / 6.0, exponent);
 }
 
 // The six dihedral angles of tet p, in degrees, edge by edge (kEdgeCorners):
 // the angle at edge (i, j) lies between the faces opposite the other two
-// corners. atan2 keeps it accurate near 0 and 180 degrees.
+// corners. atan2 keeps it accurate near 0 and 180 degrees. It only needs the
+// directions of the face normals, so each face's edges and each normal are
+// scaled on their own: a needle whose edges differ by a factor of 1e300
+// still gets its true angles.
 void DihedralAnglesDegrees(const std::array<Eigen::Vector3d, 4>& p, double out[6]) {
   std::array<Eigen::Vector3d, 4> q;
   q[0].setZero();
@@ -53,7 +70,7 @@ void DihedralAnglesDegrees(const std::array<Eigen::Vector3d, 4>& p, double out[6
   Eigen::Vector3d n[4];
   for (int f = 0; f < 4; ++f) {
     const int* c = kFaceCorners[f];
-    n[f] = (q[c[1]] - q[c[0]]).cross(q[c[2]] - q[c[0]]);
+    n[f] = Pow2Normalized(Pow2Normalized(q[c[1]] - q[c[0]]).cross(Pow2Normalized(q[c[2]] - q[c[0]])));
   }
   for (int e = 0; e < 6; ++e) {
     const int* o = kEdgeCorners[5 - e];  // the corners not on edge e
@@ -77,8 +94,12 @@ QualityReport ComputeQualityReport(const TetMesh& mesh) {
   for (Index t = 0; t < mesh.NumTetSlots(); ++t) {
     if (!mesh.IsLive(t)) continue;
     const auto p = mesh.TetPoints(t);
-    if (Orient3d(p[0], p[1], p[2], p[3]) <= 0) ++r.inverted;
-    volume += SignedVolume(p);
+    const int orientation = Orient3d(p[0], p[1], p[2], p[3]);
+    if (orientation <= 0) ++r.inverted;
+    // Rounding must not give a volume the sign the exact test denies: at
+    // 1e200 it would be -inf against +inf elsewhere, and the sum NaN.
+    const double v = SignedVolume(p);
+    volume += (orientation > 0 && v > 0) || (orientation < 0 && v < 0) ? v : 0.0;
     double a[6];
     DihedralAnglesDegrees(p, a);
     for (double x : a) {

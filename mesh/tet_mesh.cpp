@@ -244,6 +244,16 @@ std::vector<char> TetMesh::BoundaryVertexFlags() const {
   }
   for (const TaggedTriangle& t : interfaces_)
     for (Index v : t.v) flags[v] = 1;
+  // A face between two regions is a constraint even without an input
+  // triangle: moving its vertices would trade volume between the regions.
+  for (Index t = 0; t < NumTetSlots(); ++t) {
+    if (!IsLive(t)) continue;
+    for (int f = 0; f < 4; ++f) {
+      const std::int32_t a = adj_[t][f];
+      if (a < 0 || region_[a / 4] == region_[t]) continue;
+      for (Index v : FaceVertices(t, f)) flags[v] = 1;
+    }
+  }
   return flags;
 }
 

@@ -132,8 +132,8 @@ class TetMesh {
   /// Interface triangles: tagged input triangles shared by two tets. They are
   /// constraints: algorithms must not remove them.
   const std::vector<TaggedTriangle>& Interfaces() const { return interfaces_; }
-  /// One flag per vertex: true if the vertex lies on a boundary face or on
-  /// an interface triangle. Computed on each call.
+  /// One flag per vertex: true if the vertex lies on a boundary face, on an
+  /// interface triangle or on a face between two regions. Computed on each call.
   std::vector<char> BoundaryVertexFlags() const;
 
   // --- local editing (used by swaps and splits) -------------------------

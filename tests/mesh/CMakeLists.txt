@@ -11,3 +11,4 @@ tetopt_add_test(test_degenerate SOURCES test_degenerate.cpp LIBS tetopt_mesh)
 # Replaces the global operator new, so it is its own executable.
 tetopt_add_test(test_claimed_counts SOURCES test_claimed_counts.cpp LIBS tetopt_mesh)
 tetopt_add_test(test_smooth_alloc SOURCES test_smooth_alloc.cpp LIBS tetopt_mesh)
+tetopt_add_test(test_properties SOURCES test_properties.cpp LIBS tetopt_mesh)

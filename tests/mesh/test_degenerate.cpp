@@ -294,6 +294,34 @@ TEST_CASE("the quality report does not depend on the scale and holds no NaN", "[
   }
 }
 
+TEST_CASE("a needle 1e298 long keeps its true angles and a finite volume", "[degenerate]") {
+  // Legs 1 along x and y, 2^990 ~ 1e298 along z: the dihedral angles are
+  // 90 degrees at the three edges on the axes, tend to 90 at the slanted
+  // base edge, and to 45 at the two slanted edges to the apex.
+  MeshData d;
+  d.points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, std::ldexp(1.0, 990)}};
+  d.tets = {{0, 1, 2, 3}};
+  const TetMesh m = TetMesh::Build(d);
+  const QualityReport r = ComputeQualityReport(m);
+  REQUIRE(NoNaN(r));
+  CHECK(r.min_dihedral == Approx(45.0).epsilon(1e-12));
+  CHECK(r.max_dihedral == Approx(90.0).epsilon(1e-12));
+  CHECK(r.volume == Approx(std::ldexp(1.0, 990) / 6).epsilon(1e-12));
+}
+
+TEST_CASE("meshes found by fuzzing: the quality report holds no NaN", "[degenerate]") {
+  for (const char* name : {"vtk_needles_1e298.vtk", "tetgen_needles_1e298.node"}) {
+    CAPTURE(name);
+    const TetMesh m = ReadMesh(std::string(TETOPT_TEST_DATA) + "/fuzz/" + name);
+    const QualityReport r = ComputeQualityReport(m);
+    CHECK(NoNaN(r));
+    CHECK(r.min_dihedral >= 0.0);
+    CHECK(r.max_dihedral <= 180.0);
+    CHECK(r.min_dihedral < r.max_dihedral);  // needles, not all angles at one extreme
+    for (double a : MinDihedralPerTet(m)) CHECK(std::isfinite(a));
+  }
+}
+
 TEST_CASE("writers write no nan and read back bit-exactly at 1e-200 and 1e200", "[degenerate]") {
   const fs::path dir = fs::temp_directory_path() / ("tetopt_test_degenerate_" + std::to_string(::getpid()));
   fs::remove_all(dir);

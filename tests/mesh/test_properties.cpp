@@ -1,0 +1,199 @@
+// Randomized property test: generated meshes of many seeds go through every
+// swap option and every smoother, and after each run the guarantees are
+// checked with exact predicates and independent measurements:
+//   - no inverted tet (exact Orient3d), consistent adjacency;
+//   - the same vertex count and the same total volume (within rounding);
+//   - boundary vertices unchanged (bit for bit) and boundary faces
+//     unchanged, or for 2-2 boundary swaps the same boundary area per tag;
+//   - the volume of each region unchanged (region boundaries are kept);
+//   - for the optimizing smoothers, the minimum of the criterion over all
+//     tets never below the input's.
+// CI runs a few seeds; scripts/test_properties_long.sh runs many
+// (TETOPT_PROPERTY_SEEDS, TETOPT_PROPERTY_POINTS).
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cstdlib>
+#include <cstring>
+#include <limits>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "mesh/predicates.h"
+#include "mesh/random_mesh.h"
+#include "mesh/smooth.h"
+#include "mesh/swap.h"
+#include "mesh/tet_mesh.h"
+#include "quality/criterion.h"
+
+using namespace tetopt;
+using Eigen::Vector3d;
+
+namespace {
+
+int EnvInt(const char* name, int fallback) {
+  const char* v = std::getenv(name);
+  return v ? std::atoi(v) : fallback;
+}
+
+int NumSeeds() { return EnvInt("TETOPT_PROPERTY_SEEDS", 3); }
+
+// A generated mesh: the seed picks the kind (rand1, rand2 or uniform) and
+// the size; with `regions`, tets whose centroid has x > 0.5 get region 2,
+// so the mesh has an interior region boundary.
+TetMesh Generated(int seed, bool regions) {
+  RandomMeshOptions o;
+  const RandomMeshKind kinds[] = {RandomMeshKind::kRand1, RandomMeshKind::kRand2, RandomMeshKind::kUniform};
+  o.kind = kinds[seed % 3];
+  const int points = EnvInt("TETOPT_PROPERTY_POINTS", 120);
+  o.num_points = points / 2 + (seed * 7919) % (points / 2 + 1);
+  o.seed = static_cast<std::uint64_t>(seed) + 1;
+  TetMesh m = GenerateRandomMesh(o);
+  if (!regions) return m;
+  MeshData d = m.ToData();
+  for (std::size_t t = 0; t < d.tets.size(); ++t) {
+    double x = 0;
+    for (Index v : d.tets[t]) x += d.points[v][0];
+    d.regions[t] = x > 2.0 ? 2 : 1;
+  }
+  return TetMesh::Build(d);
+}
+
+std::array<Index, 3> Sorted(Triangle t) {
+  std::sort(t.begin(), t.end());
+  return t;
+}
+
+std::vector<std::pair<std::array<Index, 3>, int>> BoundaryFaces(const TetMesh& m) {
+  std::vector<std::pair<std::array<Index, 3>, int>> v;
+  for (Index b = 0; b < m.NumBoundaryFaces(); ++b) {
+    const FaceRef f = m.Boundary(b).face;
+    v.emplace_back(Sorted(m.FaceVertices(FaceTet(f), FaceCorner(f))), m.Boundary(b).tag);
+  }
+  std::sort(v.begin(), v.end());
+  return v;
+}
+
+std::map<int, double> BoundaryAreaByTag(const TetMesh& m) {
+  std::map<int, double> area;
+  for (Index b = 0; b < m.NumBoundaryFaces(); ++b) {
+    const FaceRef f = m.Boundary(b).face;
+    const Triangle v = m.FaceVertices(FaceTet(f), FaceCorner(f));
+    area[m.Boundary(b).tag] += 0.5 * (m.Point(v[1]) - m.Point(v[0])).cross(m.Point(v[2]) - m.Point(v[0])).norm();
+  }
+  return area;
+}
+
+std::map<int, double> RegionVolumes(const TetMesh& m) {
+  std::map<int, double> volume;
+  for (Index t = 0; t < m.NumTetSlots(); ++t)
+    if (m.IsLive(t)) volume[m.Region(t)] += m.TetVolume(t);
+  return volume;
+}
+
+// The smallest criterion value over all tets, in criterion units.
+double CriterionMinimum(const TetMesh& m, quality::Criterion c) {
+  double lowest = std::numeric_limits<double>::infinity();
+  double f[quality::kMaxFunctionsPerTet];
+  for (Index t = 0; t < m.NumTetSlots(); ++t) {
+    if (!m.IsLive(t)) continue;
+    const auto p = m.TetPoints(t);
+    quality::TetCriterionValues(c, p[0], p[1], p[2], p[3], f);
+    lowest = std::min(lowest, *std::min_element(f, f + quality::NumFunctionsPerTet(c)));
+  }
+  return lowest;
+}
+
+bool SamePoint(const Vector3d& a, const Vector3d& b) { return std::memcmp(a.data(), b.data(), sizeof a) == 0; }
+
+// The guarantees every run keeps. `boundary_fixed`: the boundary faces
+// must be the same (smoothing, or swapping with a frozen boundary).
+void CheckRun(const TetMesh& before, const TetMesh& after, bool boundary_fixed) {
+  CHECK(after.CheckConsistency().empty());
+  CHECK(after.CountNonPositive() == 0);
+  CHECK(after.NumVertices() == before.NumVertices());
+  CHECK(after.Volume() == Approx(before.Volume()).epsilon(1e-11));
+  const std::vector<char> flags = before.BoundaryVertexFlags();
+  CHECK(after.BoundaryVertexFlags() == flags);
+  bool fixed = true;
+  for (Index v = 0; v < before.NumVertices(); ++v)
+    if (flags[v]) fixed = fixed && SamePoint(before.Point(v), after.Point(v));
+  CHECK(fixed);
+  if (boundary_fixed) {
+    CHECK(BoundaryFaces(after) == BoundaryFaces(before));
+  } else {
+    const auto area_before = BoundaryAreaByTag(before), area_after = BoundaryAreaByTag(after);
+    REQUIRE(area_after.size() == area_before.size());
+    for (const auto& [tag, area] : area_before) CHECK(area_after.at(tag) == Approx(area).epsilon(1e-11));
+  }
+  const auto regions_before = RegionVolumes(before), regions_after = RegionVolumes(after);
+  REQUIRE(regions_after.size() == regions_before.size());
+  for (const auto& [region, volume] : regions_before) {
+    INFO("region " << region);
+    CHECK(regions_after.at(region) == Approx(volume).epsilon(1e-11));
+  }
+}
+
+std::vector<SmoothSpec> EverySmoother() {
+  std::vector<SmoothSpec> specs = {{SmoothMethod::kLaplacian, quality::Criterion::kMaxMinAngle}};
+  for (SmoothMethod method : {SmoothMethod::kSmartLaplacian, SmoothMethod::kOptimize, SmoothMethod::kCeres})
+    for (quality::Criterion c : quality::kAllCriteria) specs.push_back({method, c});
+  return specs;
+}
+
+void CheckSwaps(bool regions) {
+  const std::vector<std::vector<SwapCriterion>> sequences = {
+      {SwapCriterion::kInSphere},
+      {SwapCriterion::kMinMax},
+      {SwapCriterion::kInSphere, SwapCriterion::kMinMax},
+      {SwapCriterion::kMinMax, SwapCriterion::kInSphere}};
+  for (int seed = 0; seed < NumSeeds(); ++seed) {
+    const TetMesh input = Generated(seed, regions);
+    for (const auto& criteria : sequences) {
+      for (bool freeze : {false, true}) {
+        INFO("seed " << seed << ", " << criteria.size() << " stages from " << ToString(criteria[0])
+                     << ", freeze " << freeze);
+        TetMesh m = input;
+        SwapOptions o;
+        o.criteria = criteria;
+        o.freeze_boundary = freeze;
+        const SwapSummary summary = SwapFaces(m, o);
+        CHECK(summary.termination == SwapTermination::kConverged);
+        CheckRun(input, m, freeze);
+      }
+    }
+  }
+}
+
+void CheckSmoothers(bool regions) {
+  for (int seed = 0; seed < NumSeeds(); ++seed) {
+    const TetMesh input = Generated(seed, regions);
+    for (const SmoothSpec& spec : EverySmoother()) {
+      for (SmoothOrder order : {SmoothOrder::kMeshOrder, SmoothOrder::kWorstFirst}) {
+        INFO("seed " << seed << ", " << ToString(spec) << ", order " << static_cast<int>(order));
+        TetMesh m = input;
+        SmoothOptions o;
+        o.spec = spec;
+        o.order = order;
+        o.passes = 2;
+        SmoothMesh(m, o);
+        CheckRun(input, m, true);
+        if (spec.RequiresImprovement())
+          CHECK(CriterionMinimum(m, spec.criterion) >= CriterionMinimum(input, spec.criterion));
+      }
+    }
+  }
+}
+
+}  // namespace
+
+TEST_CASE("every swap option keeps the guarantees on generated meshes", "[properties]") { CheckSwaps(false); }
+
+TEST_CASE("every swap option keeps region boundaries on generated meshes", "[properties]") { CheckSwaps(true); }
+
+TEST_CASE("every smoother keeps the guarantees on generated meshes", "[properties]") { CheckSmoothers(false); }
+
+TEST_CASE("every smoother keeps region boundaries on generated meshes", "[properties]") {
+  CheckSmoothers(true);
+}
