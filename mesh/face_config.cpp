@@ -36,9 +36,10 @@ FaceConfig ClassifyFace(const TetMesh& mesh, Index t, int f) {
   }
   const FaceRef across = mesh.Neighbor(t, f);
   const Index u = FaceTet(across);
-  c.a = mesh.TetVertices(t)[f];
+  const Tet& tv = mesh.TetVertices(t);
+  c.a = tv[f];
   c.b = mesh.TetVertices(u)[FaceCorner(across)];
-  c.face = mesh.FaceVertices(t, f);
+  c.face = {tv[kFaceCorners[f][0]], tv[kFaceCorners[f][1]], tv[kFaceCorners[f][2]]};
   const Eigen::Vector3d& pa = mesh.Point(c.a);
   const Eigen::Vector3d& pb = mesh.Point(c.b);
   int positive = 0, negative = 0;

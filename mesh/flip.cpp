@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <span>
 
-#include "mesh/cavity.h"
 
 namespace tetopt {
 namespace {
@@ -23,6 +22,95 @@ bool RemovesConstrainedFace(const TetMesh& mesh, const ConstrainedFaces& constra
   }
   return false;
 }
+
+int CornerOf(const Tet& v, Index x) {
+  return v[0] == x ? 0 : v[1] == x ? 1 : v[2] == x ? 2 : 3;
+}
+
+// Where one new tet (a, x, y, b) takes its two outer faces from: the old
+// tets holding {a, x, y} and {x, y, b}, and the vertex z opposite that face
+// in both (the face vertex, or s, that is not x or y).
+struct OuterSource {
+  Index tet_a, tet_b, z;
+};
+
+void LinkOuter(TetMesh& mesh, Index t, int f, std::int32_t adjacent) {
+  if (adjacent >= 0) {
+    mesh.Link(t, f, FaceTet(adjacent), FaceCorner(adjacent));
+  } else {
+    mesh.SetBoundaryFace(t, f, -1 - adjacent);
+  }
+}
+
+}  // namespace
+
+void ApplyFlip(TetMesh& mesh, const FaceConfig& c, int region, Index* new_ids) {
+  // Every new tet is (a, x, y, b) (face_config.cpp): its face opposite b
+  // (corner 3) is {a, x, y} and its face opposite a (corner 0) is
+  // {x, y, b}, both on the cavity's surface; the faces opposite x and y
+  // (corners 1 and 2) contain the edge ab and pair up around it.
+  const int n = c.num_new;
+  std::array<OuterSource, 4> source;
+  if (c.kind == FaceConfigKind::kConvex) {
+    for (int i = 0; i < 3; ++i) source[i] = {c.old_tets[0], c.old_tets[1], c.face[(i + 2) % 3]};
+  } else {
+    const Index p = c.face[c.edge], q = c.face[(c.edge + 1) % 3];
+    source[0] = {c.old_tets[0], c.old_tets[1], p};  // (a, q, r, b)
+    source[1] = {c.old_tets[0], c.old_tets[1], q};  // (a, r, p, b)
+    if (c.kind == FaceConfigKind::kBackedQuad) {
+      source[2] = {c.old_tets[2], c.old_tets[3], p};  // (a, s, q, b)
+      source[3] = {c.old_tets[2], c.old_tets[3], q};  // (a, p, s, b)
+    }
+  }
+  std::array<std::int32_t, 4> outer_a, outer_b;
+  for (int i = 0; i < n; ++i) {
+    const OuterSource& o = source[i];
+    outer_a[i] = mesh.Adjacent(o.tet_a, CornerOf(mesh.TetVertices(o.tet_a), o.z));
+    outer_b[i] = mesh.Adjacent(o.tet_b, CornerOf(mesh.TetVertices(o.tet_b), o.z));
+  }
+  // 3-2: the third tet w = {a, b, p, q} holds the faces {a, b, p} (opposite q)
+  // and {a, b, q} (opposite p) that close the two new tets' sides.
+  std::int32_t side_p = 0, side_q = 0;
+  if (c.kind == FaceConfigKind::kReflexEdge) {
+    const Tet& w = mesh.TetVertices(c.old_tets[2]);
+    side_q = mesh.Adjacent(c.old_tets[2], CornerOf(w, c.face[c.edge]));
+    side_p = mesh.Adjacent(c.old_tets[2], CornerOf(w, c.face[(c.edge + 1) % 3]));
+  }
+
+  // The same slot order as ReplaceTets: remove in order, create in order.
+  for (int i = 0; i < c.num_old; ++i) mesh.RemoveTet(c.old_tets[i]);
+  std::array<Index, 4> ids;
+  for (int i = 0; i < n; ++i) ids[i] = mesh.NewTet(c.new_tets[i], region);
+  for (int i = 0; i < n; ++i) {
+    LinkOuter(mesh, ids[i], 3, outer_a[i]);
+    LinkOuter(mesh, ids[i], 0, outer_b[i]);
+  }
+  switch (c.kind) {
+    case FaceConfigKind::kConvex:  // (a, f_i, f_i+1, b): corner 1 faces tet i+1's corner 2
+      for (int i = 0; i < 3; ++i) mesh.Link(ids[i], 1, ids[(i + 1) % 3], 2);
+      break;
+    case FaceConfigKind::kReflexEdge:  // {a, r, b} between the two; the sides from w
+      mesh.Link(ids[0], 1, ids[1], 2);
+      LinkOuter(mesh, ids[0], 2, side_q);
+      LinkOuter(mesh, ids[1], 1, side_p);
+      break;
+    case FaceConfigKind::kBoundaryQuad:  // the sides are the new boundary diagonal's two triangles
+      mesh.Link(ids[0], 1, ids[1], 2);
+      mesh.SetBoundaryFace(ids[0], 2, c.quad_boundary[0]);
+      mesh.SetBoundaryFace(ids[1], 1, c.quad_boundary[1]);
+      break;
+    default:  // 4-4: the ring (a, q, r, b), (a, r, p, b), (a, p, s, b), (a, s, q, b)
+      mesh.Link(ids[0], 1, ids[1], 2);
+      mesh.Link(ids[1], 1, ids[3], 2);
+      mesh.Link(ids[3], 1, ids[2], 2);
+      mesh.Link(ids[2], 1, ids[0], 2);
+      break;
+  }
+  if (new_ids)
+    for (int i = 0; i < n; ++i) new_ids[i] = ids[i];
+}
+
+namespace {
 
 bool AllNewTetsPositive(const FaceConfig& c) {
   for (int i = 0; i < c.num_new; ++i)
@@ -81,10 +169,9 @@ FlipOutcome TryFlip(TetMesh& mesh, const ConstrainedFaces& constraints, Index t,
   const FaceConfig c = ClassifyFace(mesh, t, f);
   if (!IsReconfigurable(c.kind)) return out;
   out.kind = FlipKindOf(c.kind);
-  int boundary_tag = 0;
   if (c.kind == FaceConfigKind::kBoundaryQuad) {
-    boundary_tag = mesh.Boundary(c.quad_boundary[0]).tag;
-    if (options.freeze_boundary || mesh.Boundary(c.quad_boundary[1]).tag != boundary_tag) {
+    if (options.freeze_boundary ||
+        mesh.Boundary(c.quad_boundary[1]).tag != mesh.Boundary(c.quad_boundary[0]).tag) {
       out.result = FlipResult::kConstrained;
       return out;
     }
@@ -105,15 +192,7 @@ FlipOutcome TryFlip(TetMesh& mesh, const ConstrainedFaces& constraints, Index t,
     out.result = FlipResult::kWouldInvert;
     return out;
   }
-  const int region = mesh.Region(t);
-  const std::array<int, 4> regions = {region, region, region, region};
-  const ReplaceResult r = ReplaceTets(mesh, std::span<const Index>(c.old_tets.data(), c.num_old),
-                                      std::span<const Tet>(c.new_tets.data(), c.num_new),
-                                      std::span<const int>(regions.data(), c.num_new),
-                                      out.new_tets.data(), boundary_tag);
-  // The new tets fill the old ones' region face for face, so ReplaceTets
-  // cannot refuse them; if it ever did, the mesh is unchanged.
-  if (r != ReplaceResult::kApplied) return out;
+  ApplyFlip(mesh, c, mesh.Region(t), out.new_tets.data());
   out.result = FlipResult::kApplied;
   out.num_new = c.num_new;
   return out;

@@ -56,6 +56,14 @@ struct FlipOutcome {
 /// The reconnection a reconfigurable kind leads to.
 FlipKind FlipKindOf(FaceConfigKind kind);
 
+/// Replaces the old tets of a reconfigurable, already checked FaceConfig by
+/// its new tets (all of region `region`) and links them, knowing from the
+/// kind which face goes where (no face matching). Makes the same slot
+/// choices as ReplaceTets (mesh/cavity.h) would for the same tets. A 2-2
+/// swap keeps the two boundary face numbers and their tag. Writes the new
+/// slots to new_ids (if not null). Allocates nothing.
+void ApplyFlip(TetMesh& mesh, const FaceConfig& c, int region, Index* new_ids = nullptr);
+
 /// Tries to swap the face (t, f). Changes the mesh only when the result is
 /// kApplied. Boundary geometry never changes: a 2-2 swap on the boundary
 /// keeps the plane and the tag, only the triangulation changes.

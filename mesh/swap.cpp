@@ -49,18 +49,26 @@ void QueueAllFaces(const TetMesh& mesh, SwapWorkspace& w) {
 // points as the swap itself, so only the reverse swap, which the criterion
 // has just rejected, could apply there. The four tets of a 4-4 swap also
 // pair up across faces with other five points; those are queued once.
+// ApplyFlip makes every new tet (a, x, y, b) with corners 0 and 3 on the
+// cavity's surface and corners 1 and 2 around the edge ab; only the 3-2
+// takes two of those (tet 0's corner 2, tet 1's corner 1) from the cavity's
+// surface, so no search for the new tets is needed.
 void QueueNewTets(const TetMesh& mesh, const FlipOutcome& flip, SwapWorkspace& w) {
-  const auto first = flip.new_tets.begin(), last = flip.new_tets.begin() + flip.num_new;
-  for (auto it = first; it != last; ++it) {
-    if (static_cast<std::size_t>(*it) >= w.generation.size()) w.generation.resize(*it + 1, 0);
-    ++w.generation[*it];
+  const int n = flip.num_new;
+  for (int i = 0; i < n; ++i) {
+    const Index t = flip.new_tets[i];
+    if (static_cast<std::size_t>(t) >= w.generation.size()) w.generation.resize(t + 1, 0);
+    ++w.generation[t];
   }
-  for (auto it = first; it != last; ++it) {
+  for (int i = 0; i < n; ++i) {
+    const Index t = flip.new_tets[i];
+    const std::uint32_t generation = w.generation[t];
     for (int f = 0; f < 4; ++f) {
-      if (mesh.IsBoundaryFace(*it, f)) continue;
-      const Index other = FaceTet(mesh.Neighbor(*it, f));
-      if (std::find(first, last, other) != last && (flip.kind != FlipKind::k44 || other < *it)) continue;
-      w.next.push_back({MakeFaceRef(*it, f), w.generation[*it]});
+      if (mesh.IsBoundaryFace(t, f)) continue;
+      bool outer = f == 0 || f == 3;
+      if (!outer && flip.kind == FlipKind::k32) outer = (i == 0 && f == 2) || (i == 1 && f == 1);
+      if (!outer && !(flip.kind == FlipKind::k44 && FaceTet(mesh.Neighbor(t, f)) > t)) continue;
+      w.next.push_back({MakeFaceRef(t, f), generation});
     }
   }
 }

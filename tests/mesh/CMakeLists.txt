@@ -5,6 +5,7 @@ tetopt_add_test(test_quality_report SOURCES test_quality_report.cpp LIBS tetopt_
 tetopt_add_test(test_predicates SOURCES test_predicates.cpp LIBS tetopt_mesh Boost::boost)
 tetopt_add_test(test_io SOURCES test_io.cpp LIBS tetopt_mesh)
 tetopt_add_test(test_swap SOURCES test_swap.cpp LIBS tetopt_mesh)
+tetopt_add_test(test_flip_apply SOURCES test_flip_apply.cpp LIBS tetopt_mesh)
 tetopt_add_test(test_expansion SOURCES test_expansion.cpp LIBS tetopt_mesh Boost::boost)
 tetopt_add_test(test_smooth SOURCES test_smooth.cpp LIBS tetopt_mesh)
 tetopt_add_test(test_degenerate SOURCES test_degenerate.cpp LIBS tetopt_mesh)
