@@ -11,5 +11,6 @@ void RegisterQuality(CLI::App& app);
 void RegisterConvert(CLI::App& app);
 void RegisterGenerate(CLI::App& app);
 void RegisterImprove(CLI::App& app);
+void RegisterStudy(CLI::App& app);
 
 }  // namespace tetopt::app

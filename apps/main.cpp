@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   tetopt::app::RegisterConvert(app);
   tetopt::app::RegisterGenerate(app);
   tetopt::app::RegisterImprove(app);
+  tetopt::app::RegisterStudy(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

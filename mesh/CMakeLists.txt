@@ -15,3 +15,11 @@ target_link_libraries(tetopt_mesh
 # includes Ceres). tetopt_mesh is static, so consumers need Ceres as well
 # (find_dependency in cmake/tetoptConfig.cmake.in).
 target_link_libraries(tetopt_mesh PRIVATE Ceres::ceres)
+# The paper's tables (docs/reference/*.csv), compiled in as string literals
+# (mesh/paper_reference.h), so reports need no file at run time.
+file(READ ${PROJECT_SOURCE_DIR}/docs/reference/paper-tables.csv TETOPT_PAPER_TABLES_CSV)
+file(READ ${PROJECT_SOURCE_DIR}/docs/reference/paper-timings.csv TETOPT_PAPER_TIMINGS_CSV)
+configure_file(paper_reference_data.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/paper_reference_data.cpp @ONLY)
+target_sources(tetopt_mesh PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/paper_reference_data.cpp)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+  ${PROJECT_SOURCE_DIR}/docs/reference/paper-tables.csv ${PROJECT_SOURCE_DIR}/docs/reference/paper-timings.csv)

@@ -9,4 +9,10 @@ $SUDO apt-get update
 $SUDO apt-get install -y --no-install-recommends \
   build-essential cmake ninja-build pkg-config \
   libeigen3-dev libceres-dev libboost-dev \
-  catch2 libbenchmark-dev libcli11-dev nlohmann-json3-dev
+  catch2 libbenchmark-dev libcli11-dev nlohmann-json3-dev \
+  chromium
+# Only for scripts/results.sh (docs/RESULTS.md): Gmsh meshes the application
+# stand-ins of data/geo. CI does not need it.
+if [ "${TETOPT_SETUP_RESULTS:-0}" = 1 ]; then
+  $SUDO apt-get install -y --no-install-recommends gmsh python3
+fi

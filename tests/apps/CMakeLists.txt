@@ -5,3 +5,12 @@ add_dependencies(test_cli tetopt)
 tetopt_add_test(test_cli_smooth SOURCES test_cli_smooth.cpp LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(test_cli_smooth PRIVATE TETOPT_EXE="$<TARGET_FILE:tetopt>")
 add_dependencies(test_cli_smooth tetopt)
+tetopt_add_test(test_cli_study SOURCES test_cli_study.cpp LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(test_cli_study PRIVATE TETOPT_EXE="$<TARGET_FILE:tetopt>")
+add_dependencies(test_cli_study tetopt)
+# The stand-alone HTML report renders in headless Chromium (skipped, exit 77,
+# where the chromium package is not installed).
+add_test(NAME study:html_renders_in_chromium
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/study_html_chromium.sh $<TARGET_FILE:tetopt>
+                 ${CMAKE_CURRENT_BINARY_DIR}/study_html)
+set_tests_properties(study:html_renders_in_chromium PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
