@@ -11,6 +11,8 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/commands.h"
+#include "apps/element_option.h"
+#include "apps/improve_hex.h"
 #include "apps/smooth_report.h"
 #include "mesh/atomic_file.h"
 #include "mesh/error.h"
@@ -34,6 +36,7 @@ struct ImproveArgs {
   std::string order = ToString(SmoothOptions{}.order);
   double min_pass_improvement = SmoothOptions{}.min_pass_improvement;
   double sharpness = SmoothCeresOptions{}.sharpness;
+  std::string element;  ///< "tet", "hex" or empty (the file's type)
 };
 
 /// A quality snapshot for the table: which stage it follows and the report.
@@ -140,14 +143,23 @@ void RunSmoothStage(const SmoothOptions& o, ImproveState& s) {
   s.report["smooth"] = SmoothReportJson(o, summary);
 }
 
+// A hex mesh is smoothed only; its inverted hexes are refused at reading.
+void RunImproveHexes(HexMesh mesh, const ImproveArgs& a) {
+  if (!a.swap.empty()) throw Error(a.input + ": --swap works on tet meshes only; this is a hex mesh");
+  RunImproveHex(std::move(mesh), {a.input, a.output, a.json, a.smooth, a.passes, a.order,
+                                  a.min_pass_improvement, a.sharpness});
+}
+
 void RunImprove(const ImproveArgs& a) {
+  AnyMesh any = ReadAnyMesh(a.input, ParseElementOption(a.element));
+  if (any.kind == ElementKind::kHex) return RunImproveHexes(std::move(any.hexes), a);
   const bool json_to_stdout = a.json == "-";
   const std::vector<SwapCriterion> swap_criteria =
       a.swap.empty() ? std::vector<SwapCriterion>{} : ParseSwapSpec(a.swap);
   const bool smooth = !a.smooth.empty();
   const SmoothOptions smooth_options = smooth ? ParseSmoothArgs(a) : SmoothOptions{};
-  BuildReport build;
-  ImproveState s{ReadMesh(a.input, &build), Json::object(), {}};
+  const BuildReport build = any.tet_report;
+  ImproveState s{std::move(any.tets), Json::object(), {}};
   if (build.flipped_all)
     std::fprintf(stderr, "tetopt: note: %s: every tet was negatively oriented; all were flipped\n",
                  a.input.c_str());
@@ -187,7 +199,8 @@ void RegisterImprove(CLI::App& app) {
   cmd->add_option("--json", args->json, "Write the JSON report to this file ('-': stdout, nothing else)");
   cmd->add_option("--smooth", args->smooth,
                   "Smooth after swapping: lap, smartlap:<criterion>, opt:<criterion> or ceres:<criterion>; "
-                  "criteria: maxmin-angle, minmax-angle, maxmin-cosine, minmax-cosine, maxmin-sine, maxmin-aspect");
+                  "criteria: maxmin-angle, minmax-angle, maxmin-cosine, minmax-cosine, maxmin-sine, maxmin-aspect; "
+                  "hex meshes: maxmin-scaled-jacobian");
   cmd->add_option("--passes", args->passes, "Smoothing passes (each visits every interior vertex once)")
       ->capture_default_str();
   cmd->add_option("--order", args->order, "Smoothing visit order: mesh or worst-first")->capture_default_str();
@@ -196,6 +209,7 @@ void RegisterImprove(CLI::App& app) {
                   "(criterion units, radians for angles; default: never)");
   cmd->add_option("--sharpness", args->sharpness, "Soft-minimum sharpness p of ceres:<criterion>")
       ->capture_default_str();
+  cmd->add_option("--element", args->element, kElementOptionHelp);
   cmd->callback([args] { RunImprove(*args); });
 }
 

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "mesh/hex_quality_report.h"
 #include "mesh/quality_report.h"
 
 namespace tetopt::app {
@@ -26,9 +27,38 @@ Json CountersJson(const SmoothCounters& c) {
   return j;
 }
 
-}  // namespace
+void AddPassQuality(Json& pass, const QualityReport& q) {
+  pass["min_dihedral"] = q.min_dihedral;
+  pass["max_dihedral"] = q.max_dihedral;
+  pass["pct_below_6"] = q.pct_below_6;
+  pass["pct_above_174"] = q.pct_above_174;
+}
 
-nlohmann::ordered_json SmoothReportJson(const SmoothOptions& options, const SmoothSummary& s) {
+void AddPassQuality(Json& pass, const HexQualityReport& q) {
+  pass["min_scaled_jacobian"] = q.min_scaled_jacobian;
+  pass["max_scaled_jacobian"] = q.max_scaled_jacobian;
+  pass["pct_below_0_5"] = q.pct_below_0_5;
+  pass["inverted"] = q.inverted;
+}
+
+Json FloorJson(const FixedTetFloor& f) {
+  Json floor;
+  floor["tets"] = f.tets;
+  floor["min_dihedral"] = f.min_dihedral;
+  floor["max_dihedral"] = f.max_dihedral;
+  return floor;
+}
+
+Json FloorJson(const FixedHexFloor& f) {
+  Json floor;
+  floor["hexes"] = f.hexes;
+  floor["min_scaled_jacobian"] = f.min_scaled_jacobian;
+  floor["max_scaled_jacobian"] = f.max_scaled_jacobian;
+  return floor;
+}
+
+template <typename Options, typename Summary>
+Json ReportJson(const Options& options, const Summary& s) {
   Json j;
   j["spec"] = ToString(options.spec);
   j["passes_requested"] = options.passes;
@@ -43,29 +73,32 @@ nlohmann::ordered_json SmoothReportJson(const SmoothOptions& options, const Smoo
   j["criterion_minimum_before"] = s.criterion_minimum_before;
   j["criterion_minimum_after"] = s.criterion_minimum_after;
   Json passes = Json::array();
-  for (const SmoothPassStats& p : s.passes) {
+  for (const auto& p : s.passes) {
     Json pass;
     pass["pass"] = p.pass;
     pass["calls"] = p.calls;
     pass["accepted"] = p.accepted;
     pass["seconds"] = p.seconds;
     pass["us_per_call"] = p.us_per_call;
-    pass["min_dihedral"] = p.quality.min_dihedral;
-    pass["max_dihedral"] = p.quality.max_dihedral;
-    pass["pct_below_6"] = p.quality.pct_below_6;
-    pass["pct_above_174"] = p.quality.pct_above_174;
+    AddPassQuality(pass, p.quality);
     pass["criterion_minimum"] = p.criterion_minimum;
     passes.push_back(std::move(pass));
   }
   j["passes"] = std::move(passes);
   const Json counters = CountersJson(s.counters);
   for (const auto& [key, value] : counters.items()) j[key] = value;
-  Json floor;
-  floor["tets"] = s.fixed_floor.tets;
-  floor["min_dihedral"] = s.fixed_floor.min_dihedral;
-  floor["max_dihedral"] = s.fixed_floor.max_dihedral;
-  j["fixed_floor"] = std::move(floor);
+  j["fixed_floor"] = FloorJson(s.fixed_floor);
   return j;
+}
+
+}  // namespace
+
+nlohmann::ordered_json SmoothReportJson(const SmoothOptions& options, const SmoothSummary& s) {
+  return ReportJson(options, s);
+}
+
+nlohmann::ordered_json SmoothReportJson(const HexSmoothOptions& options, const HexSmoothSummary& s) {
+  return ReportJson(options, s);
 }
 
 std::string SmoothPassLine(const SmoothSpec& spec, int passes, const SmoothPassStats& p) {
@@ -76,6 +109,17 @@ std::string SmoothPassLine(const SmoothSpec& spec, int passes, const SmoothPassS
                 ToString(spec).c_str(), p.pass, passes, static_cast<long long>(p.calls),
                 static_cast<long long>(p.accepted), p.seconds, p.us_per_call, p.quality.min_dihedral,
                 p.quality.max_dihedral, p.quality.pct_below_6);
+  return line;
+}
+
+std::string SmoothPassLine(const HexSmoothSpec& spec, int passes, const HexSmoothPassStats& p) {
+  char line[320];
+  std::snprintf(line, sizeof line,
+                "tetopt: smooth %s pass %d/%d: %lld calls, %lld accepted, %.4f s (%.2f us/call); "
+                "scaled Jacobian %.4g..%.4g, %.3g%% < 0.5, %d inverted",
+                ToString(spec).c_str(), p.pass, passes, static_cast<long long>(p.calls),
+                static_cast<long long>(p.accepted), p.seconds, p.us_per_call, p.quality.min_scaled_jacobian,
+                p.quality.max_scaled_jacobian, p.quality.pct_below_0_5, p.quality.inverted);
   return line;
 }
 

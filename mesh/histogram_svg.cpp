@@ -32,13 +32,15 @@ std::string Fmt(const char* format, double a, double b = 0, double c = 0, double
 
 // The plot's elements (no <svg> element) in a width x height box at the
 // origin; `font` is the base font size in pixels.
-std::string PlotBody(std::span<const HistogramSeries> series, const HistogramSvgOptions& o, double font) {
+std::string PlotBody(std::span<const BinnedSeries> series, const HistogramAxis& axis,
+                     const HistogramSvgOptions& o, double font) {
   const double scale = font / 12.0;
   const double left = 70 * scale, right = 20 * scale, top = 40 * scale, bottom = 50 * scale;
   const double w = o.width - left - right, h = o.height - top - bottom;
   std::int64_t peak = std::max<std::int64_t>(1, o.peak);
   if (o.peak <= 0)
-    for (const auto& s : series) peak = std::max(peak, *std::max_element(s.counts.begin(), s.counts.end()));
+    for (const auto& s : series)
+      if (!s.counts.empty()) peak = std::max(peak, *std::max_element(s.counts.begin(), s.counts.end()));
   const double log_top = std::ceil(std::log10(static_cast<double>(peak)) + 1e-9);
   auto y_of = [&](double count) {
     if (o.log_scale) {
@@ -48,28 +50,31 @@ std::string PlotBody(std::span<const HistogramSeries> series, const HistogramSvg
     }
     return top + h - h * count / static_cast<double>(peak);
   };
-  auto x_of = [&](double degrees) { return left + w * degrees / 180.0; };
+  auto x_of = [&](double value) { return left + w * (value - axis.lo) / (axis.hi - axis.lo); };
 
   std::string svg;
   svg += Fmt("<rect width=\"%.0f\" height=\"%.0f\" fill=\"white\"/>\n", o.width, o.height);
   svg += "<text x=\"" + Fmt("%.1f", left + w / 2) + Fmt("\" y=\"%.1f\" text-anchor=\"middle\" ", 22 * scale) +
          Fmt("font-size=\"%.1f\">", font * 1.25) + Escape(o.title) + "</text>\n";
-  // Shaded bands: the paper's poor-angle ranges (< 18 and > 162 degrees).
-  svg += Fmt("<rect x=\"%.1f\" y=\"%.1f\" width=\"%.1f\" height=\"%.1f\" fill=\"#f3e0e0\"/>\n", x_of(0), top,
-             x_of(18) - x_of(0), h);
-  svg += Fmt("<rect x=\"%.1f\" y=\"%.1f\" width=\"%.1f\" height=\"%.1f\" fill=\"#f3e0e0\"/>\n", x_of(162), top,
-             x_of(180) - x_of(162), h);
+  // Shaded bands: the poor-quality ranges (for angles, the paper's < 18
+  // and > 162 degrees).
+  for (const auto& band : axis.bands)
+    svg += Fmt("<rect x=\"%.1f\" y=\"%.1f\" width=\"%.1f\" height=\"%.1f\" fill=\"#f3e0e0\"/>\n", x_of(band[0]),
+               top, x_of(band[1]) - x_of(band[0]), h);
   // Axes and ticks.
   svg += Fmt("<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"black\"/>\n", left, top + h, left + w,
              top + h);
   svg += Fmt("<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"black\"/>\n", left, top, left, top + h);
-  for (int d = 0; d <= 180; d += 30) {
+  const char* tick_format = axis.tick_decimals <= 0 ? "%.0f" : axis.tick_decimals == 1 ? "%.1f" : "%.2f";
+  for (int i = 0; axis.lo + i * axis.tick <= axis.hi + 1e-9 * (axis.hi - axis.lo); ++i) {
+    const double d = axis.lo + i * axis.tick;
     svg += Fmt("<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"black\"/>\n", x_of(d), top + h,
                x_of(d), top + h + 5 * scale);
-    svg += Fmt("<text x=\"%.1f\" y=\"%.1f\" text-anchor=\"middle\">%.0f</text>\n", x_of(d), top + h + 18 * scale, d);
+    svg += Fmt("<text x=\"%.1f\" y=\"%.1f\" text-anchor=\"middle\">", x_of(d), top + h + 18 * scale) +
+           Fmt(tick_format, d) + "</text>\n";
   }
-  svg += Fmt("<text x=\"%.1f\" y=\"%.1f\" text-anchor=\"middle\">dihedral angle (degrees)</text>\n", left + w / 2,
-             o.height - 10.0 * scale);
+  svg += Fmt("<text x=\"%.1f\" y=\"%.1f\" text-anchor=\"middle\">", left + w / 2, o.height - 10.0 * scale) +
+         Escape(axis.label) + "</text>\n";
   if (o.log_scale) {
     for (int e = 0; e <= static_cast<int>(log_top); ++e) {
       const double c = std::pow(10.0, e);
@@ -86,7 +91,7 @@ std::string PlotBody(std::span<const HistogramSeries> series, const HistogramSvg
     }
   }
   svg += Fmt("<text transform=\"translate(%.1f ", 16 * scale) + Fmt("%.1f) rotate(-90)\" text-anchor=\"middle\">", top + h / 2) +
-         std::string(o.log_scale ? "angles per degree (log scale)" : "angles per degree") + "</text>\n";
+         Escape(axis.count_label) + (o.log_scale ? " (log scale)" : "") + "</text>\n";
   // One step curve per series; in before/after style the first is a grey
   // area and the others are outlines drawn over it.
   const bool before_after = o.style == HistogramStyle::kBeforeAfter;
@@ -94,9 +99,12 @@ std::string PlotBody(std::span<const HistogramSeries> series, const HistogramSvg
     const bool area = !before_after || i == 0;
     const char* color = before_after ? (i == 0 ? "#8a8a8a" : kColors[(i - 1) % std::size(kColors)])
                                      : kColors[i % std::size(kColors)];
-    std::string path = Fmt("M%.2f %.2f", x_of(0), top + h);
-    for (int b = 0; b < 180; ++b)
-      path += Fmt("V%.2f", y_of(static_cast<double>(series[i].counts[b]))) + Fmt("H%.2f", x_of(b + 1));
+    const std::span<const std::int64_t> counts = series[i].counts;
+    const double bin = (axis.hi - axis.lo) / static_cast<double>(std::max<std::size_t>(counts.size(), 1));
+    std::string path = Fmt("M%.2f %.2f", x_of(axis.lo), top + h);
+    for (std::size_t b = 0; b < counts.size(); ++b)
+      path += Fmt("V%.2f", y_of(static_cast<double>(counts[b]))) +
+              Fmt("H%.2f", x_of(axis.lo + static_cast<double>(b + 1) * bin));
     path += Fmt("V%.2f", top + h);
     if (area) path += " Z";
     svg += "<path d=\"" + path + "\" fill=\"" + (area ? color : "none") + "\" fill-opacity=\"" +
@@ -112,16 +120,40 @@ std::string PlotBody(std::span<const HistogramSeries> series, const HistogramSvg
   return svg;
 }
 
+std::vector<BinnedSeries> Binned(std::span<const HistogramSeries> series) {
+  std::vector<BinnedSeries> binned;
+  binned.reserve(series.size());
+  for (const HistogramSeries& s : series) binned.push_back({s.label, s.counts});
+  return binned;
+}
+
 }  // namespace
 
-std::string DihedralHistogramSvg(std::span<const HistogramSeries> series,
-                                 const HistogramSvgOptions& o) {
+std::string HistogramSvg(std::span<const BinnedSeries> series, const HistogramAxis& axis,
+                         const HistogramSvgOptions& o) {
   std::string svg = Fmt("<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%.0f\" height=\"%.0f\" viewBox=\"0 0 %.0f %.0f\" "
                         "font-family=\"sans-serif\" font-size=\"12\">\n",
                         o.width, o.height, o.width, o.height);
-  svg += PlotBody(series, o, 12);
+  svg += PlotBody(series, axis, o, 12);
   svg += "</svg>\n";
   return svg;
+}
+
+std::string DihedralHistogramSvg(std::span<const HistogramSeries> series,
+                                 const HistogramSvgOptions& o) {
+  return HistogramSvg(Binned(series), HistogramAxis{}, o);
+}
+
+HistogramAxis ScaledJacobianAxis() {
+  HistogramAxis a;
+  a.lo = -1.0;
+  a.hi = 1.0;
+  a.tick = 0.25;
+  a.tick_decimals = 2;
+  a.label = "corner scaled Jacobian";
+  a.count_label = "corners per bin";
+  a.bands = {{-1.0, 0.2}};
+  return a;
 }
 
 std::string DihedralHistogramGridSvg(std::span<const HistogramPanel> panels, const HistogramGridOptions& g) {
@@ -149,7 +181,7 @@ std::string DihedralHistogramGridSvg(std::span<const HistogramPanel> panels, con
     o.peak = peak;
     const double x = static_cast<double>((static_cast<int>(i) % columns) * g.panel_width);
     const double y = title_h + static_cast<double>((static_cast<int>(i) / columns) * g.panel_height);
-    svg += Fmt("<g transform=\"translate(%.0f %.0f)\">\n", x, y) + PlotBody(panels[i].series, o, 9) + "</g>\n";
+    svg += Fmt("<g transform=\"translate(%.0f %.0f)\">\n", x, y) + PlotBody(Binned(panels[i].series), HistogramAxis{}, o, 9) + "</g>\n";
   }
   svg += "</svg>\n";
   return svg;

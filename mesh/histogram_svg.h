@@ -1,6 +1,7 @@
-// SVG pictures of dihedral-angle histograms, one series or several
-// overlaid (before/after, or one per criterion), and small multiples: a
-// grid of such plots on one shared count axis.
+// SVG pictures of histograms, one series or several overlaid (before/after,
+// or one per criterion), and small multiples (a grid of plots on one shared
+// count axis): dihedral angles of tet meshes, corner scaled Jacobians of hex
+// meshes, or any binned value through HistogramSvg.
 #pragma once
 
 #include <array>
@@ -58,5 +59,31 @@ struct HistogramGridOptions {
 /// axis (the largest count of any panel), so that they compare at a glance.
 std::string DihedralHistogramGridSvg(std::span<const HistogramPanel> panels,
                                      const HistogramGridOptions& options = {});
+
+/// The value axis of a histogram picture. The defaults are the dihedral one.
+struct HistogramAxis {
+  double lo = 0.0;     ///< value at the left end of the first bin
+  double hi = 180.0;   ///< value at the right end of the last bin
+  double tick = 30.0;  ///< tick spacing, from lo
+  int tick_decimals = 0;
+  std::string label = "dihedral angle (degrees)";
+  std::string count_label = "angles per degree";
+  /// Shaded value ranges (the poor-quality ones).
+  std::vector<std::array<double, 2>> bands = {{0.0, 18.0}, {162.0, 180.0}};
+};
+
+/// One series of equal-width bins spanning [axis.lo, axis.hi].
+struct BinnedSeries {
+  std::string label;
+  std::span<const std::int64_t> counts;
+};
+
+/// The picture of DihedralHistogramSvg for any axis and bin count.
+std::string HistogramSvg(std::span<const BinnedSeries> series, const HistogramAxis& axis,
+                         const HistogramSvgOptions& options = {});
+
+/// The axis of corner scaled Jacobians: [-1, 1], ticks every 0.25, the
+/// ranges below 0 (inverted) and 0.2 shaded.
+HistogramAxis ScaledJacobianAxis();
 
 }  // namespace tetopt

@@ -6,11 +6,11 @@
 //   physical tags; $Nodes and $Elements come in blocks per entity
 //   ("dim entity parametric count" / "dim entity type count"), node tags
 //   of a block before its coordinates.
-// Element type 4 is the 4-node tet, 2 the 3-node triangle. Tets and
-// triangles keep the (first) physical tag of their element / entity, 0 if
-// none. Points are numbered in increasing node-tag order. Other element
-// types are skipped, except volume types other than
-// the linear tet, which are rejected. Unknown sections are skipped.
+// Element type 4 is the 4-node tet, 2 the 3-node triangle, 5 the 8-node hex
+// (Gmsh's corner order is VTK's), 3 the 4-node quad. These keep the (first)
+// physical tag of their element / entity, 0 if none. Points are numbered in
+// increasing node-tag order. Other element types are skipped, except the
+// other volume types, which are rejected. Unknown sections are skipped.
 #include <algorithm>
 #include <map>
 #include <string>
@@ -26,13 +26,19 @@ namespace tetopt {
 namespace {
 
 constexpr int kTypeTriangle = 2;
+constexpr int kTypeQuad = 3;
 constexpr int kTypeTet = 4;
+constexpr int kTypeHex = 5;
+
+bool IsKeptType(int type) {
+  return type == kTypeTet || type == kTypeTriangle || type == kTypeHex || type == kTypeQuad;
+}
 
 // Fails for volume element types we cannot represent.
 void RejectVolumeType(TextReader& in, int type) {
   switch (type) {
-    case 5: case 12: case 17: case 92: case 93:
-      in.Fail("hexahedra are not supported yet");
+    case 12: case 17: case 92: case 93:
+      in.Fail("higher-order hexahedra (element type " + std::to_string(type) + ") are not supported");
     case 6: case 13: case 18:
       in.Fail("prisms are not supported");
     case 7: case 14: case 19:
@@ -100,9 +106,19 @@ Index ReadNodeRef(TextReader& in, const NodeTags& nodes, std::string_view what) 
   return v;
 }
 
-// Reads the nodes of a tet (4) or triangle (3) element into data.
+// Reads the nodes of a tet, triangle, hex or quad element into data.
 void ReadElementNodes(TextReader& in, GmshState& s, int type, int physical) {
-  if (type == kTypeTet) {
+  if (type == kTypeHex) {
+    HexCell h;
+    for (int k = 0; k < 8; ++k) h[k] = ReadNodeRef(in, s.nodes, "8 node tags");
+    s.data.hexes.push_back(h);
+    s.data.hex_regions.push_back(physical);
+  } else if (type == kTypeQuad) {
+    TaggedQuad q;
+    for (int k = 0; k < 4; ++k) q.v[k] = ReadNodeRef(in, s.nodes, "4 node tags");
+    q.tag = physical;
+    s.data.quads.push_back(q);
+  } else if (type == kTypeTet) {
     Tet t;
     for (int k = 0; k < 4; ++k) t[k] = ReadNodeRef(in, s.nodes, "4 node tags");
     s.data.tets.push_back(t);
@@ -161,7 +177,7 @@ void ReadElements22(TextReader& in, GmshState& s) {
       if (k == 0) physical = tag;
     }
     RejectVolumeType(in, type);
-    if (type == kTypeTet || type == kTypeTriangle) {
+    if (IsKeptType(type)) {
       ReadElementNodes(in, s, type, physical);
     } else {
       in.SkipLine();
@@ -246,7 +262,7 @@ void ReadElements41(TextReader& in, GmshState& s) {
     int physical = 0;
     const std::map<int, int>& map = dim == 3 ? s.volume_physical : s.surface_physical;
     if (const auto it = map.find(entity); it != map.end()) physical = it->second;
-    const bool keep = (type == kTypeTet || type == kTypeTriangle);
+    const bool keep = IsKeptType(type);
     for (int i = 0; i < count; ++i) {
       in.Int64("an element tag");
       if (keep) {
@@ -316,8 +332,8 @@ MeshData ReadGmsh(const std::string& path, std::string_view text) {
 
 namespace {
 
-// Gmsh entities for writing: one volume per region, one surface per
-// triangle tag, numbered from 1 in increasing tag order.
+// Gmsh entities for writing: one volume per region (of tets and hexes), one
+// surface per triangle or quad tag, numbered from 1 in increasing tag order.
 struct Entities {
   std::vector<int> regions, tags;  // sorted distinct values
   static int Number(const std::vector<int>& sorted, int value) {
@@ -325,18 +341,22 @@ struct Entities {
   }
 };
 
+int RegionOf(const MeshData& d, std::size_t t) { return d.regions.empty() ? 0 : d.regions[t]; }
+int HexRegionOf(const MeshData& d, std::size_t h) { return d.hex_regions.empty() ? 0 : d.hex_regions[h]; }
+
 Entities MakeEntities(const MeshData& d) {
   Entities e;
   e.regions = d.regions.empty() ? std::vector<int>{0} : d.regions;
+  if (d.regions.empty() && d.tets.empty() && !d.hexes.empty()) e.regions.clear();
+  for (std::size_t h = 0; h < d.hexes.size(); ++h) e.regions.push_back(HexRegionOf(d, h));
   for (const TaggedTriangle& t : d.triangles) e.tags.push_back(t.tag);
+  for (const TaggedQuad& q : d.quads) e.tags.push_back(q.tag);
   for (std::vector<int>* v : {&e.regions, &e.tags}) {
     std::sort(v->begin(), v->end());
     v->erase(std::unique(v->begin(), v->end()), v->end());
   }
   return e;
 }
-
-int RegionOf(const MeshData& d, std::size_t t) { return d.regions.empty() ? 0 : d.regions[t]; }
 
 // Axis-aligned bounding boxes of entities, grown one point at a time.
 struct Boxes {
@@ -389,6 +409,14 @@ void WriteEntities41(TextWriter& out, const MeshData& d, const Entities& e) {
     const std::size_t r = Entities::Number(e.regions, RegionOf(d, i)) - 1;
     for (Index v : d.tets[i]) volumes.Add(r, d.points[v]);
   }
+  for (const TaggedQuad& q : d.quads) {
+    const std::size_t s = Entities::Number(e.tags, q.tag) - 1;
+    for (Index v : q.v) surfaces.Add(s, d.points[v]);
+  }
+  for (std::size_t i = 0; i < d.hexes.size(); ++i) {
+    const std::size_t r = Entities::Number(e.regions, HexRegionOf(d, i)) - 1;
+    for (Index v : d.hexes[i]) volumes.Add(r, d.points[v]);
+  }
   out << "$Entities\n0 0 " << e.tags.size() << ' ' << e.regions.size() << '\n';
   for (std::size_t s = 0; s < e.tags.size(); ++s) {
     out << s + 1 << ' ';
@@ -413,14 +441,19 @@ void WriteBody41(TextWriter& out, const MeshData& d, const Entities& e) {
 
   // Elements grouped by entity: element numbers follow the output order.
   std::vector<std::vector<std::size_t>> tri_of(e.tags.size()), tet_of(e.regions.size());
+  std::vector<std::vector<std::size_t>> quad_of(e.tags.size()), hex_of(e.regions.size());
   for (std::size_t i = 0; i < d.triangles.size(); ++i)
     tri_of[Entities::Number(e.tags, d.triangles[i].tag) - 1].push_back(i);
   for (std::size_t i = 0; i < d.tets.size(); ++i)
     tet_of[Entities::Number(e.regions, RegionOf(d, i)) - 1].push_back(i);
-  const std::size_t ne = d.triangles.size() + d.tets.size();
+  for (std::size_t i = 0; i < d.quads.size(); ++i)
+    quad_of[Entities::Number(e.tags, d.quads[i].tag) - 1].push_back(i);
+  for (std::size_t i = 0; i < d.hexes.size(); ++i)
+    hex_of[Entities::Number(e.regions, HexRegionOf(d, i)) - 1].push_back(i);
+  const std::size_t ne = d.triangles.size() + d.tets.size() + d.quads.size() + d.hexes.size();
   std::size_t blocks = 0;
-  for (const auto& v : tri_of) blocks += !v.empty();
-  for (const auto& v : tet_of) blocks += !v.empty();
+  for (const auto* of : {&tri_of, &tet_of, &quad_of, &hex_of})
+    for (const auto& v : *of) blocks += !v.empty();
   out << "$Elements\n" << blocks << ' ' << ne << " 1 " << ne << '\n';
   std::size_t number = 1;
   for (std::size_t s = 0; s < tri_of.size(); ++s) {
@@ -439,6 +472,20 @@ void WriteBody41(TextWriter& out, const MeshData& d, const Entities& e) {
       out << number++ << ' ' << v[0] + 1 << ' ' << v[1] + 1 << ' ' << v[2] + 1 << ' ' << v[3] + 1 << '\n';
     }
   }
+  // Quads and hexes, when there are any, after the tet mesh's blocks.
+  auto write_blocks = [&](const std::vector<std::vector<std::size_t>>& of, int dim, int type, auto&& nodes) {
+    for (std::size_t k = 0; k < of.size(); ++k) {
+      if (of[k].empty()) continue;
+      out << dim << ' ' << k + 1 << ' ' << type << ' ' << of[k].size() << '\n';
+      for (std::size_t i : of[k]) {
+        out << number++;
+        for (Index v : nodes(i)) out << ' ' << v + 1;
+        out << '\n';
+      }
+    }
+  };
+  write_blocks(quad_of, 2, kTypeQuad, [&](std::size_t i) -> const Quad& { return d.quads[i].v; });
+  write_blocks(hex_of, 3, kTypeHex, [&](std::size_t i) -> const HexCell& { return d.hexes[i]; });
   out << "$EndElements\n";
 }
 
@@ -449,7 +496,7 @@ void WriteBody22(TextWriter& out, const MeshData& d, const Entities& e) {
     out << i + 1 << ' ' << p[0] << ' ' << p[1] << ' ' << p[2] << '\n';
   }
   out << "$EndNodes\n";
-  out << "$Elements\n" << d.triangles.size() + d.tets.size() << '\n';
+  out << "$Elements\n" << d.triangles.size() + d.tets.size() + d.quads.size() + d.hexes.size() << '\n';
   std::size_t number = 1;
   for (const TaggedTriangle& t : d.triangles) {
     out << number++ << ' ' << kTypeTriangle << " 2 " << t.tag << ' ' << Entities::Number(e.tags, t.tag);
@@ -462,6 +509,17 @@ void WriteBody22(TextWriter& out, const MeshData& d, const Entities& e) {
     for (Index v : d.tets[i]) out << ' ' << v + 1;
     out << '\n';
   }
+  for (const TaggedQuad& q : d.quads) {
+    out << number++ << ' ' << kTypeQuad << " 2 " << q.tag << ' ' << Entities::Number(e.tags, q.tag);
+    for (Index v : q.v) out << ' ' << v + 1;
+    out << '\n';
+  }
+  for (std::size_t i = 0; i < d.hexes.size(); ++i) {
+    const int region = HexRegionOf(d, i);
+    out << number++ << ' ' << kTypeHex << " 2 " << region << ' ' << Entities::Number(e.regions, region);
+    for (Index v : d.hexes[i]) out << ' ' << v + 1;
+    out << '\n';
+  }
   out << "$EndElements\n";
 }
 
@@ -470,7 +528,8 @@ void WriteBody22(TextWriter& out, const MeshData& d, const Entities& e) {
 std::string WriteGmsh(const MeshData& d, bool v22) {
   const Entities e = MakeEntities(d);
   TextWriter out;
-  out.Reserve(64 * d.points.size() + 48 * (d.tets.size() + d.triangles.size()) + 1024);
+  out.Reserve(64 * d.points.size() + 48 * (d.tets.size() + d.triangles.size() + d.quads.size()) +
+              80 * d.hexes.size() + 1024);
   out << "$MeshFormat\n" << (v22 ? "2.2" : "4.1") << " 0 8\n$EndMeshFormat\n";
   WritePhysicalNames(out, e);
   if (v22) {

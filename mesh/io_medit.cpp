@@ -6,6 +6,8 @@
 //   Vertices      n   then n lines  x y z ref
 //   Triangles     n   then n lines  a b c ref
 //   Tetrahedra    n   then n lines  a b c d ref
+//   Quadrilaterals n  then n lines  a b c d ref
+//   Hexahedra     n   then n lines  a..h ref (VTK corner order, mesh/hex_mesh.h)
 //   End
 //
 // '#' starts a comment. Other keyword sections (Edges, Corners, Normals,
@@ -60,6 +62,29 @@ void ReadTetrahedra(TextReader& in, MeshData& d) {
   }
 }
 
+void ReadQuadrilaterals(TextReader& in, MeshData& d) {
+  const int n = in.Count("quadrilaterals", 5);
+  const std::int64_t nv = static_cast<std::int64_t>(d.points.size());
+  d.quads.resize(n);
+  for (int i = 0; i < n; ++i) {
+    TaggedQuad& q = d.quads[i];
+    for (int k = 0; k < 4; ++k) q.v[k] = in.VertexIndex("4 vertex indices", nv, kBase);
+    q.tag = in.Int("a quadrilateral reference");
+  }
+}
+
+void ReadHexahedra(TextReader& in, MeshData& d) {
+  const int n = in.Count("hexahedra", 9);
+  const std::int64_t nv = static_cast<std::int64_t>(d.points.size());
+  d.hexes.resize(n);
+  d.hex_regions.resize(n);
+  for (int i = 0; i < n; ++i) {
+    HexCell& h = d.hexes[i];
+    for (int k = 0; k < 8; ++k) h[k] = in.VertexIndex("8 vertex indices", nv, kBase);
+    d.hex_regions[i] = in.Int("a hexahedron reference");
+  }
+}
+
 }  // namespace
 
 MeshData ReadMedit(const std::string& path, std::string_view text) {
@@ -74,6 +99,7 @@ MeshData ReadMedit(const std::string& path, std::string_view text) {
 
   MeshData d;
   bool have_vertices = false, have_triangles = false, have_tets = false;
+  bool have_quads = false, have_hexes = false;
   auto once = [&in](bool& seen, std::string_view name) {
     if (seen) in.Fail("duplicate " + std::string(name) + " section");
     seen = true;
@@ -99,8 +125,14 @@ MeshData ReadMedit(const std::string& path, std::string_view text) {
       ReadTetrahedra(in, d);
     } else if (EqualsIgnoreCase(key, "End")) {
       break;
+    } else if (EqualsIgnoreCase(key, "Quadrilaterals")) {
+      once(have_quads, "Quadrilaterals");
+      need_vertices("Quadrilaterals");
+      ReadQuadrilaterals(in, d);
     } else if (EqualsIgnoreCase(key, "Hexahedra")) {
-      in.Fail("hexahedra are not supported yet");
+      once(have_hexes, "Hexahedra");
+      need_vertices("Hexahedra");
+      ReadHexahedra(in, d);
     } else if (EqualsIgnoreCase(key, "Prisms") || EqualsIgnoreCase(key, "Pyramids")) {
       in.Fail(std::string(key) + " are not supported");
     } else if (LooksNumeric(key)) {
@@ -122,14 +154,30 @@ std::string WriteMedit(const MeshData& d) {
     out << p[0] << ' ' << p[1] << ' ' << p[2] << ' ' << (d.vertex_tags.empty() ? 0 : d.vertex_tags[i])
         << '\n';
   }
-  out << "Triangles\n" << d.triangles.size() << '\n';
-  for (const TaggedTriangle& t : d.triangles)
-    out << t.v[0] + kBase << ' ' << t.v[1] + kBase << ' ' << t.v[2] + kBase << ' ' << t.tag << '\n';
-  out << "Tetrahedra\n" << d.tets.size() << '\n';
-  for (std::size_t i = 0; i < d.tets.size(); ++i) {
-    const Tet& t = d.tets[i];
-    out << t[0] + kBase << ' ' << t[1] + kBase << ' ' << t[2] + kBase << ' ' << t[3] + kBase << ' '
-        << (d.regions.empty() ? 0 : d.regions[i]) << '\n';
+  // A hex mesh gets no empty tet sections; a tet mesh is written as before.
+  const bool tet_sections = !d.tets.empty() || !d.triangles.empty() || d.hexes.empty();
+  if (tet_sections) {
+    out << "Triangles\n" << d.triangles.size() << '\n';
+    for (const TaggedTriangle& t : d.triangles)
+      out << t.v[0] + kBase << ' ' << t.v[1] + kBase << ' ' << t.v[2] + kBase << ' ' << t.tag << '\n';
+    out << "Tetrahedra\n" << d.tets.size() << '\n';
+    for (std::size_t i = 0; i < d.tets.size(); ++i) {
+      const Tet& t = d.tets[i];
+      out << t[0] + kBase << ' ' << t[1] + kBase << ' ' << t[2] + kBase << ' ' << t[3] + kBase << ' '
+          << (d.regions.empty() ? 0 : d.regions[i]) << '\n';
+    }
+  }
+  if (!d.hexes.empty() || !d.quads.empty()) {
+    out << "Quadrilaterals\n" << d.quads.size() << '\n';
+    for (const TaggedQuad& q : d.quads) {
+      for (Index v : q.v) out << v + kBase << ' ';
+      out << q.tag << '\n';
+    }
+    out << "Hexahedra\n" << d.hexes.size() << '\n';
+    for (std::size_t i = 0; i < d.hexes.size(); ++i) {
+      for (Index v : d.hexes[i]) out << v + kBase << ' ';
+      out << (d.hex_regions.empty() ? 0 : d.hex_regions[i]) << '\n';
+    }
   }
   out << "End\n";
   return out.Take();

@@ -11,8 +11,8 @@
 //   CELL_DATA n / POINT_DATA n, then SCALARS, FIELD, VECTORS, ... sections
 //
 // Point indices are 0-based. See vtk_cells.h for the cells and tag arrays.
-// The writer writes version 3.0 (readable by every VTK), tets then
-// triangles, an int cell array "tag" (tet region / triangle tag), the
+// The writer writes version 3.0 (readable by every VTK), tets, hexes,
+// triangles, quads, an int cell array "tag" (cell region / face tag), the
 // cell fields as double SCALARS, and "vertex_tag" point data if any tag is
 // set.
 #include <string>
@@ -319,10 +319,12 @@ std::string WriteVtkLegacy(const MeshOutput& m, const std::vector<CellField>& fi
 
   out << "CELL_DATA " << nc << "\nSCALARS " << kWrittenTagArray << " int 1\nLOOKUP_TABLE default\n";
   for (std::size_t t = 0; t < d.tets.size(); ++t) out << (d.regions.empty() ? 0 : d.regions[t]) << '\n';
+  for (std::size_t h = 0; h < d.hexes.size(); ++h) out << (d.hex_regions.empty() ? 0 : d.hex_regions[h]) << '\n';
   for (const TaggedTriangle& t : d.triangles) out << t.tag << '\n';
+  for (const TaggedQuad& q : d.quads) out << q.tag << '\n';
   for (const CellField& f : fields) {
     out << "SCALARS " << VtkLegacyName(f.name) << " double 1\nLOOKUP_TABLE default\n";
-    for (double v : PerVtkCell(f.values, m.triangle_tet)) out << v << '\n';
+    for (double v : PerVtkCell(f.values, m.triangle_tet, m.quad_hex, d.tets.size())) out << v << '\n';
   }
   bool any_vertex_tag = false;
   for (int t : d.vertex_tags) any_vertex_tag = any_vertex_tag || t != 0;

@@ -10,8 +10,8 @@
 //
 // Point indices are 0-based; several pieces are concatenated. Binary and
 // appended data are rejected. See vtk_cells.h for the cells and tag
-// arrays. The writer writes tets then triangles, an Int32 cell array "tag"
-// (tet region / triangle tag), the cell fields as Float64, and
+// arrays. The writer writes tets, hexes, triangles, quads, an Int32 cell
+// array "tag" (cell region / face tag), the cell fields as Float64, and
 // "vertex_tag" point data if any tag is set.
 #include <algorithm>
 #include <charconv>
@@ -242,11 +242,13 @@ std::string WriteVtu(const MeshOutput& m, const std::vector<CellField>& fields) 
   out << "      <CellData Scalars=\"" << kWrittenTagArray << "\">\n";
   Open(out, "Int32", kWrittenTagArray, 1);
   for (std::size_t t = 0; t < d.tets.size(); ++t) out << (d.regions.empty() ? 0 : d.regions[t]) << '\n';
+  for (std::size_t h = 0; h < d.hexes.size(); ++h) out << (d.hex_regions.empty() ? 0 : d.hex_regions[h]) << '\n';
   for (const TaggedTriangle& t : d.triangles) out << t.tag << '\n';
+  for (const TaggedQuad& q : d.quads) out << q.tag << '\n';
   out << kClose;
   for (const CellField& f : fields) {
     Open(out, "Float64", f.name, 1);
-    for (double v : PerVtkCell(f.values, m.triangle_tet)) out << v << '\n';
+    for (double v : PerVtkCell(f.values, m.triangle_tet, m.quad_hex, d.tets.size())) out << v << '\n';
     out << kClose;
   }
   out << "      </CellData>\n      <Points>\n";

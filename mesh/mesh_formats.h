@@ -18,12 +18,14 @@
 namespace tetopt {
 
 /// What the writers get: the raw data of a mesh (live tets in slot order,
-/// then boundary faces and interface triangles as `triangles`), and for
+/// then boundary faces and interface triangles as `triangles`; or hexes,
+/// boundary quads and interface quads), and for
 /// each triangle the index in data.tets of one tet it is a face of (the
 /// VTK writers give a triangle the cell-field values of that tet).
 struct MeshOutput {
   MeshData data;
   std::vector<Index> triangle_tet;
+  std::vector<Index> quad_hex;  ///< the same for quads and data.hexes
 };
 
 MeshData ReadMedit(const std::string& path, std::string_view text);

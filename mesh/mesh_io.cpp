@@ -1,6 +1,7 @@
 // Format dispatch for mesh_io.h.
 #include "mesh/mesh_io.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -52,11 +53,30 @@ MeshOutput MakeOutput(const TetMesh& mesh) {
   return out;
 }
 
-void CheckFields(const TetMesh& mesh, const std::string& path, const std::vector<CellField>& fields) {
+void CheckFields(Index cells, const char* what, const std::string& path, const std::vector<CellField>& fields) {
   for (const CellField& f : fields)
-    if (static_cast<Index>(f.values.size()) != mesh.NumTets())
+    if (static_cast<Index>(f.values.size()) != cells)
       throw Error(path + ": cell field \"" + f.name + "\" has " + std::to_string(f.values.size()) +
-                  " values for " + std::to_string(mesh.NumTets()) + " tets");
+                  " values for " + std::to_string(cells) + " " + what);
+}
+
+// The writers' input for a hex mesh: for each quad the hex it is a face of.
+MeshOutput MakeOutput(const HexMesh& mesh) {
+  MeshOutput out;
+  out.data = mesh.ToData();
+  out.quad_hex.reserve(out.data.quads.size());
+  for (const TaggedQuad& q : out.data.quads) {
+    Index found = 0;
+    for (const Index h : mesh.Incidence().Of(q.v[0])) {
+      const HexCell& c = mesh.HexVertices(h);
+      if (std::all_of(q.v.begin(), q.v.end(), [&c](Index v) { return std::find(c.begin(), c.end(), v) != c.end(); })) {
+        found = h;
+        break;
+      }
+    }
+    out.quad_hex.push_back(found);
+  }
+  return out;
 }
 
 }  // namespace
@@ -110,8 +130,50 @@ MeshData ReadMeshData(const std::string& path) {
   throw Error(path + ": unsupported format");
 }
 
-TetMesh ReadMesh(const std::string& path, BuildReport* report) {
-  MeshData data = ReadMeshData(path);
+const char* ToString(ElementKind kind) { return kind == ElementKind::kHex ? "hex" : "tet"; }
+
+bool FromString(std::string_view name, ElementKind* kind) {
+  for (ElementKind k : {ElementKind::kTet, ElementKind::kHex}) {
+    if (name == ToString(k)) {
+      *kind = k;
+      return true;
+    }
+  }
+  return false;
+}
+
+ElementKind SelectElementKind(const MeshData& data, std::optional<ElementKind> choice,
+                              const std::string& path) {
+  const std::string counts = std::to_string(data.tets.size()) + " tetrahedra and " +
+                             std::to_string(data.hexes.size()) + " hexahedra";
+  if (!choice) {
+    if (!data.tets.empty() && !data.hexes.empty())
+      throw Error(path + ": the file holds " + counts + "; choose one type with --element tet or --element hex");
+    return data.hexes.empty() ? ElementKind::kTet : ElementKind::kHex;
+  }
+  const bool absent = *choice == ElementKind::kTet ? data.tets.empty() : data.hexes.empty();
+  if (absent && !(data.tets.empty() && data.hexes.empty()))
+    throw Error(path + ": the file holds " + counts + ", so no " +
+                (*choice == ElementKind::kTet ? "tet" : "hex") + " mesh");
+  return *choice;
+}
+
+void KeepOnly(MeshData& data, ElementKind kind) {
+  if (kind == ElementKind::kTet) {
+    data.hexes.clear();
+    data.hex_regions.clear();
+    data.quads.clear();
+  } else {
+    data.tets.clear();
+    data.regions.clear();
+    data.triangles.clear();
+  }
+}
+
+namespace {
+
+TetMesh BuildTets(MeshData data, const std::string& path, BuildReport* report) {
+  KeepOnly(data, ElementKind::kTet);
   try {
     return TetMesh::Build(std::move(data), report);
   } catch (const Error& e) {
@@ -119,9 +181,50 @@ TetMesh ReadMesh(const std::string& path, BuildReport* report) {
   }
 }
 
+HexMesh BuildHexes(MeshData data, const std::string& path, const HexBuildOptions& options,
+                   HexBuildReport* report) {
+  KeepOnly(data, ElementKind::kHex);
+  try {
+    return HexMesh::Build(std::move(data), options, report);
+  } catch (const Error& e) {
+    throw Error(path + ": " + e.what());
+  }
+}
+
+}  // namespace
+
+TetMesh ReadMesh(const std::string& path, BuildReport* report) {
+  MeshData data = ReadMeshData(path);
+  if (SelectElementKind(data, std::nullopt, path) != ElementKind::kTet)
+    throw Error(path + ": the file holds " + std::to_string(data.hexes.size()) +
+                " hexahedra and no tetrahedra; this needs a tet mesh");
+  return BuildTets(std::move(data), path, report);
+}
+
+HexMesh ReadHexMesh(const std::string& path, const HexBuildOptions& options, HexBuildReport* report) {
+  MeshData data = ReadMeshData(path);
+  if (SelectElementKind(data, std::nullopt, path) != ElementKind::kHex)
+    throw Error(path + ": the file holds " + std::to_string(data.tets.size()) +
+                " tetrahedra and no hexahedra; this needs a hex mesh");
+  return BuildHexes(std::move(data), path, options, report);
+}
+
+AnyMesh ReadAnyMesh(const std::string& path, std::optional<ElementKind> choice,
+                    const HexBuildOptions& hex_options) {
+  MeshData data = ReadMeshData(path);
+  AnyMesh any;
+  any.kind = SelectElementKind(data, choice, path);
+  if (any.kind == ElementKind::kTet) {
+    any.tets = BuildTets(std::move(data), path, &any.tet_report);
+  } else {
+    any.hexes = BuildHexes(std::move(data), path, hex_options, &any.hex_report);
+  }
+  return any;
+}
+
 void WriteMesh(const TetMesh& mesh, const std::string& path, const WriteOptions& options) {
   const MeshFormat format = FormatFromPath(path);
-  CheckFields(mesh, path, options.cell_fields);
+  CheckFields(mesh.NumTets(), "tets", path, options.cell_fields);
   switch (format) {
     case MeshFormat::kMedit:
       WriteFileAtomically(path, WriteMedit(mesh.ToData()));
@@ -142,6 +245,28 @@ void WriteMesh(const TetMesh& mesh, const std::string& path, const WriteOptions&
       WriteFilesAtomically({paths.node, paths.ele, paths.face}, {texts.node, texts.ele, texts.face});
       return;
     }
+  }
+}
+
+void WriteMesh(const HexMesh& mesh, const std::string& path, const WriteOptions& options) {
+  const MeshFormat format = FormatFromPath(path);
+  CheckFields(mesh.NumHexes(), "hexes", path, options.cell_fields);
+  switch (format) {
+    case MeshFormat::kMedit:
+      WriteFileAtomically(path, WriteMedit(mesh.ToData()));
+      return;
+    case MeshFormat::kGmsh22:
+    case MeshFormat::kGmsh41:
+      WriteFileAtomically(path, WriteGmsh(mesh.ToData(), options.gmsh22));
+      return;
+    case MeshFormat::kVtkLegacy:
+      WriteFileAtomically(path, WriteVtkLegacy(MakeOutput(mesh), options.cell_fields));
+      return;
+    case MeshFormat::kVtu:
+      WriteFileAtomically(path, WriteVtu(MakeOutput(mesh), options.cell_fields));
+      return;
+    case MeshFormat::kTetGen:
+      throw Error(path + ": TetGen files hold tetrahedra only; write the hex mesh as .mesh, .msh, .vtk or .vtu");
   }
 }
 

@@ -39,34 +39,34 @@ double SecondsSince(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-/// The criterion's quality of every live tet with at least one interior
-/// vertex into tet_quality (+infinity for the others and for dead slots);
-/// returns the minimum over those movable tets.
-double MovableMinimum(const TetMesh& mesh, const SmoothTopology& topology,
-                      quality::Criterion criterion, std::vector<double>& tet_quality) {
+/// The criterion's quality of every live cell with at least one interior
+/// vertex into cell_quality (+infinity for the others and for dead slots);
+/// returns the minimum over those movable cells.
+template <typename E>
+double MovableMinimum(const typename E::Mesh& mesh, const SmoothTopology& topology,
+                      typename E::Criterion criterion, std::vector<double>& cell_quality) {
   constexpr double kNone = std::numeric_limits<double>::infinity();
-  tet_quality.assign(mesh.NumTetSlots(), kNone);
+  cell_quality.assign(E::NumCellSlots(mesh), kNone);
   double minimum = kNone;
-  for (Index t = 0; t < mesh.NumTetSlots(); ++t) {
-    if (!mesh.IsLive(t)) continue;
-    const Tet& tet = mesh.TetVertices(t);
-    if (std::all_of(tet.begin(), tet.end(), [&](Index v) { return topology.boundary[v] != 0; }))
+  for (Index t = 0; t < E::NumCellSlots(mesh); ++t) {
+    if (!E::IsLive(mesh, t)) continue;
+    const std::span<const Index> cell = E::CellVertices(mesh, t);
+    if (std::all_of(cell.begin(), cell.end(), [&](Index v) { return topology.boundary[v] != 0; }))
       continue;
-    const auto p = mesh.TetPoints(t);
-    tet_quality[t] = quality::TetCriterionQuality(criterion, p[0], p[1], p[2], p[3]);
-    minimum = std::min(minimum, tet_quality[t]);
+    cell_quality[t] = E::CellQuality(mesh, t, criterion);
+    minimum = std::min(minimum, cell_quality[t]);
   }
   return minimum;
 }
 
 /// Sorts the interior vertices by their local minimum (the smallest quality
-/// of their tets), worst first; ties keep increasing index order.
-void RankWorstFirst(const SmoothTopology& topology, const std::vector<double>& tet_quality,
+/// of their cells), worst first; ties keep increasing index order.
+void RankWorstFirst(const SmoothTopology& topology, const std::vector<double>& cell_quality,
                     std::vector<Index>& order, std::vector<double>& key) {
   key.assign(topology.boundary.size(), 0.0);
   for (const Index v : order) {
     double k = std::numeric_limits<double>::infinity();
-    for (const Index t : topology.incidence.Of(v)) k = std::min(k, tet_quality[t]);
+    for (const Index t : topology.incidence.Of(v)) k = std::min(k, cell_quality[t]);
     key[v] = k;
   }
   std::stable_sort(order.begin(), order.end(),
@@ -84,29 +84,28 @@ SmoothCounters Difference(const SmoothCounters& later, const SmoothCounters& ear
   return d;
 }
 
-}  // namespace
-
-SmoothSummary SmoothMesh(TetMesh& mesh, const SmoothOptions& options,
-                         const SmoothPassCallback& on_pass) {
+template <typename E>
+BasicSmoothSummary<E> SmoothCells(typename E::Mesh& mesh, const BasicSmoothOptions<typename E::Criterion>& options,
+                                  const std::function<void(const BasicSmoothPassStats<E>&)>& on_pass) {
   if (options.passes < 0)
     throw Error("smoothing: the number of passes must be >= 0, got " +
                 std::to_string(options.passes));
   const Clock::time_point start = Clock::now();
-  SmoothSummary summary;
+  BasicSmoothSummary<E> summary;
   summary.spec = options.spec;
   summary.before = ComputeQualityReport(mesh);
 
   const SmoothTopology topology = SmoothTopology::Build(mesh);
-  summary.fixed_floor = ComputeFixedTetFloor(mesh, topology.boundary);
+  summary.fixed_floor = E::ComputeFloor(mesh, topology.boundary);
   std::vector<Index> order;
   for (Index v = 0; v < mesh.NumVertices(); ++v) {
     if (topology.IsMovable(v)) order.push_back(v);
   }
   summary.interior_vertices = static_cast<Index>(order.size());
-  std::vector<double> tet_quality;
+  std::vector<double> cell_quality;
   std::vector<double> key;
   summary.criterion_minimum_before =
-      MovableMinimum(mesh, topology, options.spec.criterion, tet_quality);
+      MovableMinimum<E>(mesh, topology, options.spec.criterion, cell_quality);
   summary.criterion_minimum_after = summary.criterion_minimum_before;
   summary.after = summary.before;
   if (order.empty()) {
@@ -115,23 +114,23 @@ SmoothSummary SmoothMesh(TetMesh& mesh, const SmoothOptions& options,
     return summary;
   }
 
-  const std::unique_ptr<VertexSmoother> smoother = MakeVertexSmoother(options, mesh, topology);
+  const std::unique_ptr<BasicVertexSmoother<E>> smoother = MakeVertexSmoother(options, mesh, topology);
   double previous_minimum = summary.criterion_minimum_before;
   summary.termination = SmoothTermination::kPassesDone;
   for (int pass = 1; pass <= options.passes; ++pass) {
     // Mesh order is increasing index, which `order` holds until a ranking.
-    if (options.order == SmoothOrder::kWorstFirst) RankWorstFirst(topology, tet_quality, order, key);
+    if (options.order == SmoothOrder::kWorstFirst) RankWorstFirst(topology, cell_quality, order, key);
     const SmoothCounters earlier = smoother->counters();
     const Clock::time_point pass_start = Clock::now();
     for (const Index v : order) smoother->Move(v);
-    SmoothPassStats stats;
+    BasicSmoothPassStats<E> stats;
     stats.seconds = SecondsSince(pass_start);
     stats.pass = pass;
     stats.counters = Difference(smoother->counters(), earlier);
     stats.calls = stats.counters.Calls();
     stats.accepted = stats.counters.Accepted();
     stats.us_per_call = stats.calls > 0 ? 1e6 * stats.seconds / static_cast<double>(stats.calls) : 0.0;
-    stats.criterion_minimum = MovableMinimum(mesh, topology, options.spec.criterion, tet_quality);
+    stats.criterion_minimum = MovableMinimum<E>(mesh, topology, options.spec.criterion, cell_quality);
     stats.quality = ComputeQualityReport(mesh);
     summary.passes.push_back(stats);
     if (on_pass) on_pass(stats);
@@ -147,6 +146,17 @@ SmoothSummary SmoothMesh(TetMesh& mesh, const SmoothOptions& options,
   summary.after = summary.passes.empty() ? summary.before : summary.passes.back().quality;
   summary.seconds = SecondsSince(start);
   return summary;
+}
+
+}  // namespace
+
+SmoothSummary SmoothMesh(TetMesh& mesh, const SmoothOptions& options, const SmoothPassCallback& on_pass) {
+  return SmoothCells<TetElement>(mesh, options, on_pass);
+}
+
+HexSmoothSummary SmoothMesh(HexMesh& mesh, const HexSmoothOptions& options,
+                            const HexSmoothPassCallback& on_pass) {
+  return SmoothCells<HexElement>(mesh, options, on_pass);
 }
 
 }  // namespace tetopt

@@ -3,7 +3,9 @@
 // criterion) or the Ceres baseline. Boundary vertices never move and the
 // connectivity never changes; every accepted move keeps all tets positive
 // and, except for plain Laplacian, strictly raises the local minimum of the
-// criterion (see mesh/vertex_smoother.h).
+// criterion (see mesh/vertex_smoother.h). The same driver serves tet and hex
+// meshes: the statistics are templates over the element traits of
+// mesh/smooth_element.h, and SmoothMesh has one overload per mesh type.
 #pragma once
 
 #include <cstdint>
@@ -12,7 +14,9 @@
 #include <vector>
 
 #include "mesh/fixed_tet_floor.h"
+#include "mesh/hex_mesh.h"
 #include "mesh/quality_report.h"
+#include "mesh/smooth_element.h"
 #include "mesh/smooth_options.h"
 #include "mesh/tet_mesh.h"
 #include "mesh/vertex_smoother.h"
@@ -31,43 +35,55 @@ const char* ToString(SmoothTermination termination);
 /// Parses a name written by ToString; false (and *termination unchanged) otherwise.
 bool FromString(std::string_view name, SmoothTermination* termination);
 
-/// Statistics of one pass.
-struct SmoothPassStats {
+/// Statistics of one pass over a mesh of element type E.
+template <typename E>
+struct BasicSmoothPassStats {
   int pass = 0;                 ///< 1 for the first pass
   std::int64_t calls = 0;       ///< vertices visited (the interior vertices)
   std::int64_t accepted = 0;    ///< moves applied
   double seconds = 0.0;         ///< time of the moves (ranking and statistics excluded)
   double us_per_call = 0.0;     ///< microseconds per call
-  /// Minimum of the criterion over the movable tets after the pass
-  /// (criterion units: radians for the angle criteria, minus the largest
-  /// angle for minmax-angle).
+  /// Minimum of the criterion over the movable cells (those with an
+  /// interior vertex) after the pass (criterion units: radians for the angle
+  /// criteria, minus the largest angle for minmax-angle, the scaled Jacobian
+  /// for hexes).
   double criterion_minimum = 0.0;
   SmoothCounters counters;      ///< this pass's outcomes and solver counts
-  QualityReport quality;        ///< the whole mesh after the pass
+  typename E::Report quality;   ///< the whole mesh after the pass
 };
 
 /// What SmoothMesh did.
-struct SmoothSummary {
+template <typename E>
+struct BasicSmoothSummary {
   SmoothTermination termination = SmoothTermination::kPassesDone;
-  SmoothSpec spec;
+  BasicSmoothSpec<typename E::Criterion> spec;
   Index interior_vertices = 0;    ///< vertices a pass visits
-  std::vector<SmoothPassStats> passes;
+  std::vector<BasicSmoothPassStats<E>> passes;
   SmoothCounters counters;        ///< over all passes
-  QualityReport before;
-  QualityReport after;
-  double criterion_minimum_before = 0.0;  ///< over the movable tets, as in SmoothPassStats
+  typename E::Report before;
+  typename E::Report after;
+  double criterion_minimum_before = 0.0;  ///< over the movable cells, as in SmoothPassStats
   double criterion_minimum_after = 0.0;
-  /// The dihedral range of the tets no smoother can change.
-  FixedTetFloor fixed_floor;
+  /// The quality range of the cells no smoother can change.
+  typename E::Floor fixed_floor;
   double seconds = 0.0;           ///< wall time of the whole run, statistics included
 };
 
+using SmoothPassStats = BasicSmoothPassStats<TetElement>;
+using SmoothSummary = BasicSmoothSummary<TetElement>;
+using HexSmoothPassStats = BasicSmoothPassStats<HexElement>;
+using HexSmoothSummary = BasicSmoothSummary<HexElement>;
+
 /// Called after each pass, e.g. to print progress (SmoothMesh never prints).
 using SmoothPassCallback = std::function<void(const SmoothPassStats&)>;
+using HexSmoothPassCallback = std::function<void(const HexSmoothPassStats&)>;
 
 /// Smooths the interior vertices of mesh in place. Throws tetopt::Error if
 /// options.passes is negative.
 SmoothSummary SmoothMesh(TetMesh& mesh, const SmoothOptions& options,
                          const SmoothPassCallback& on_pass = {});
+/// The same for a hex mesh (lap, smartlap / opt / ceres:maxmin-scaled-jacobian).
+HexSmoothSummary SmoothMesh(HexMesh& mesh, const HexSmoothOptions& options,
+                            const HexSmoothPassCallback& on_pass = {});
 
 }  // namespace tetopt

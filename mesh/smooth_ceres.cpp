@@ -21,15 +21,19 @@ minimax::SmoothOptions ToMinimax(const SmoothCeresOptions& o) {
   return m;
 }
 
-class CeresSmoother final : public VertexSmoother {
+template <typename E>
+class CeresSmoother final : public BasicVertexSmoother<E> {
+  using Base = BasicVertexSmoother<E>;
+
  public:
-  CeresSmoother(const SmoothOptions& options, TetMesh& mesh, const SmoothTopology& topology)
-      : VertexSmoother(options, mesh, topology), options_(ToMinimax(options.ceres)) {}
+  CeresSmoother(const typename Base::Options& options, typename E::Mesh& mesh,
+                const SmoothTopology& topology)
+      : Base(options, mesh, topology), options_(ToMinimax(options.ceres)) {}
 
  private:
-  bool Propose(Index, const SmoothPatch& patch, Proposal* proposal) override {
+  bool Propose(Index, const typename E::Patch& patch, typename Base::Proposal* proposal) override {
     const minimax::Summary s = minimax::MaximizeSmooth(patch, proposal->x, options_);
-    SmoothCounters& c = mutable_counters();
+    SmoothCounters& c = this->mutable_counters();
     ++c.terminations[static_cast<int>(s.termination)];
     c.solver_iterations += s.iterations;
     c.function_evaluations += s.function_evaluations;
@@ -47,7 +51,12 @@ class CeresSmoother final : public VertexSmoother {
 
 std::unique_ptr<VertexSmoother> MakeCeresSmoother(const SmoothOptions& options, TetMesh& mesh,
                                                   const SmoothTopology& topology) {
-  return std::make_unique<CeresSmoother>(options, mesh, topology);
+  return std::make_unique<CeresSmoother<TetElement>>(options, mesh, topology);
+}
+
+std::unique_ptr<HexVertexSmoother> MakeCeresSmoother(const HexSmoothOptions& options, HexMesh& mesh,
+                                                     const SmoothTopology& topology) {
+  return std::make_unique<CeresSmoother<HexElement>>(options, mesh, topology);
 }
 
 }  // namespace tetopt

@@ -1,5 +1,6 @@
 // Laplacian and smart Laplacian smoothing: the candidate is the arithmetic
-// mean of the distinct neighbour vertices (eq. 1 of the paper). The
+// mean of the distinct neighbour vertices (eq. 1 of the paper; for hexes,
+// the vertices joined to it by a hex edge). The
 // VertexSmoother base rejects it if a tet would invert and, for smart
 // Laplacian, unless it raises the local minimum of the criterion.
 #include <memory>
@@ -9,16 +10,20 @@
 namespace tetopt {
 namespace {
 
-class LaplacianSmoother final : public VertexSmoother {
+template <typename E>
+class LaplacianSmoother final : public BasicVertexSmoother<E> {
+  using Base = BasicVertexSmoother<E>;
+
  public:
-  using VertexSmoother::VertexSmoother;
+  using Base::Base;
 
  private:
-  bool Propose(Index v, const SmoothPatch&, Proposal* proposal) override {
-    const std::span<const Index> neighbours = gather().Neighbours(mesh(), topology().incidence, v);
+  bool Propose(Index v, const typename E::Patch&, typename Base::Proposal* proposal) override {
+    const std::span<const Index> neighbours =
+        this->gather().Neighbours(this->mesh(), this->topology().incidence, v);
     if (neighbours.empty()) return false;
     Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-    for (const Index w : neighbours) sum += mesh().Point(w);
+    for (const Index w : neighbours) sum += this->mesh().Point(w);
     proposal->x = sum / static_cast<double>(neighbours.size());
     return true;
   }
@@ -28,7 +33,12 @@ class LaplacianSmoother final : public VertexSmoother {
 
 std::unique_ptr<VertexSmoother> MakeLaplacianSmoother(const SmoothOptions& options, TetMesh& mesh,
                                                       const SmoothTopology& topology) {
-  return std::make_unique<LaplacianSmoother>(options, mesh, topology);
+  return std::make_unique<LaplacianSmoother<TetElement>>(options, mesh, topology);
+}
+
+std::unique_ptr<HexVertexSmoother> MakeLaplacianSmoother(const HexSmoothOptions& options, HexMesh& mesh,
+                                                         const SmoothTopology& topology) {
+  return std::make_unique<LaplacianSmoother<HexElement>>(options, mesh, topology);
 }
 
 }  // namespace tetopt

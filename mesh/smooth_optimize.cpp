@@ -11,15 +11,19 @@
 namespace tetopt {
 namespace {
 
-class OptimizeSmoother final : public VertexSmoother {
+template <typename E>
+class OptimizeSmoother final : public BasicVertexSmoother<E> {
+  using Base = BasicVertexSmoother<E>;
+
  public:
-  OptimizeSmoother(const SmoothOptions& options, TetMesh& mesh, const SmoothTopology& topology)
-      : VertexSmoother(options, mesh, topology), solver_(options.solver) {}
+  OptimizeSmoother(const typename Base::Options& options, typename E::Mesh& mesh,
+                   const SmoothTopology& topology)
+      : Base(options, mesh, topology), solver_(options.solver) {}
 
  private:
-  bool Propose(Index, const SmoothPatch& patch, Proposal* proposal) override {
+  bool Propose(Index, const typename E::Patch& patch, typename Base::Proposal* proposal) override {
     const minimax::Summary s = solver_.Solve(patch, proposal->x);
-    SmoothCounters& c = mutable_counters();
+    SmoothCounters& c = this->mutable_counters();
     ++c.terminations[static_cast<int>(s.termination)];
     c.solver_iterations += s.iterations;
     c.function_evaluations += s.function_evaluations;
@@ -30,14 +34,19 @@ class OptimizeSmoother final : public VertexSmoother {
     return s.iterations > 0;
   }
 
-  minimax::Solver<SmoothPatch> solver_;
+  minimax::Solver<typename E::Patch> solver_;
 };
 
 }  // namespace
 
 std::unique_ptr<VertexSmoother> MakeOptimizeSmoother(const SmoothOptions& options, TetMesh& mesh,
                                                      const SmoothTopology& topology) {
-  return std::make_unique<OptimizeSmoother>(options, mesh, topology);
+  return std::make_unique<OptimizeSmoother<TetElement>>(options, mesh, topology);
+}
+
+std::unique_ptr<HexVertexSmoother> MakeOptimizeSmoother(const HexSmoothOptions& options, HexMesh& mesh,
+                                                        const SmoothTopology& topology) {
+  return std::make_unique<OptimizeSmoother<HexElement>>(options, mesh, topology);
 }
 
 }  // namespace tetopt

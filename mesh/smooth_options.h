@@ -48,11 +48,14 @@ inline minimax::Options SmoothSolverDefaults() {
   return o;
 }
 
-/// Options of SmoothMesh. Every field has a working default; the default
-/// smoother is opt:maxmin-sine, six passes in mesh order.
-struct SmoothOptions {
+/// Options of SmoothMesh, for the criterion type of the element (tets:
+/// quality::Criterion, hexes: quality::HexCriterion). Every field has a
+/// working default; the default smoother is opt:maxmin-sine for tets,
+/// opt:maxmin-scaled-jacobian for hexes, six passes in mesh order.
+template <typename C>
+struct BasicSmoothOptions {
   /// Method and criterion.
-  SmoothSpec spec;
+  BasicSmoothSpec<C> spec;
   /// Number of passes; a pass visits every interior vertex once (the paper
   /// uses up to 6).
   int passes = 6;
@@ -65,7 +68,8 @@ struct SmoothOptions {
   /// Visiting order of the interior vertices within a pass.
   SmoothOrder order = SmoothOrder::kMeshOrder;
   /// Flatness margin of every move: a candidate must leave each incident
-  /// tet with 6 x volume > flat_tolerance x L^3 (L: its longest edge).
+  /// tet with 6 x volume > flat_tolerance x L^3 (L: its longest edge); for
+  /// hexes, each moving corner's tet (the corner and its three neighbours).
   /// Flatter tets have dihedral angles that doubles cannot evaluate
   /// reliably (see SmoothOrient in mesh/vertex_smoother.h). A vertex whose
   /// tets already break the margin is held to exact positivity only. 0
@@ -76,5 +80,7 @@ struct SmoothOptions {
   /// Options of the Ceres baseline (ceres:<criterion>).
   SmoothCeresOptions ceres;
 };
+using SmoothOptions = BasicSmoothOptions<quality::Criterion>;
+using HexSmoothOptions = BasicSmoothOptions<quality::HexCriterion>;
 
 }  // namespace tetopt

@@ -23,18 +23,22 @@ bool FromString(std::string_view name, SmoothMethod* method) {
   return false;
 }
 
-std::string ToString(const SmoothSpec& spec) {
+namespace {
+
+template <typename C>
+std::string SpecToString(const BasicSmoothSpec<C>& spec) {
   if (spec.method == SmoothMethod::kLaplacian) return ToString(spec.method);
   return std::string(ToString(spec.method)) + ":" + quality::ToString(spec.criterion);
 }
 
-bool FromString(std::string_view text, SmoothSpec* spec) {
+template <typename C>
+bool SpecFromString(std::string_view text, BasicSmoothSpec<C>* spec) {
   const std::size_t colon = text.find(':');
-  SmoothSpec parsed;
+  BasicSmoothSpec<C> parsed;
   if (!FromString(text.substr(0, colon), &parsed.method)) return false;
   if (parsed.method == SmoothMethod::kLaplacian) {
     if (colon != std::string_view::npos) return false;
-    parsed.criterion = quality::Criterion::kMaxMinAngle;
+    parsed.criterion = SmoothCriterionDefaults<C>::kLaplacian;
   } else if (colon == std::string_view::npos ||
              !quality::FromString(text.substr(colon + 1), &parsed.criterion)) {
     return false;
@@ -42,6 +46,13 @@ bool FromString(std::string_view text, SmoothSpec* spec) {
   *spec = parsed;
   return true;
 }
+
+}  // namespace
+
+std::string ToString(const SmoothSpec& spec) { return SpecToString(spec); }
+bool FromString(std::string_view text, SmoothSpec* spec) { return SpecFromString(text, spec); }
+std::string ToString(const HexSmoothSpec& spec) { return SpecToString(spec); }
+bool FromString(std::string_view text, HexSmoothSpec* spec) { return SpecFromString(text, spec); }
 
 const char* ToString(SmoothOrder order) {
   switch (order) {

@@ -1,12 +1,16 @@
 // What to smooth with: a method and the criterion it serves, as the CLI
 // spells it ("lap", "smartlap:<criterion>", "opt:<criterion>",
 // "ceres:<criterion>"), plus the order in which a pass visits vertices.
+// The spec is a template over the criterion type: quality::Criterion for
+// tet meshes (SmoothSpec), quality::HexCriterion for hex meshes
+// (HexSmoothSpec).
 #pragma once
 
 #include <string>
 #include <string_view>
 
 #include "quality/criterion.h"
+#include "quality/hex_criterion.h"
 
 namespace tetopt {
 
@@ -23,17 +27,36 @@ const char* ToString(SmoothMethod method);
 /// Parses a name written by ToString; false (and *method unchanged) otherwise.
 bool FromString(std::string_view name, SmoothMethod* method);
 
+/// The default criterion of a spec (kDefault) and the one "lap" parses
+/// with (kLaplacian), per criterion type.
+template <typename C>
+struct SmoothCriterionDefaults;
+template <>
+struct SmoothCriterionDefaults<quality::Criterion> {
+  static constexpr quality::Criterion kDefault = quality::Criterion::kMaxMinSine;
+  static constexpr quality::Criterion kLaplacian = quality::Criterion::kMaxMinAngle;
+};
+template <>
+struct SmoothCriterionDefaults<quality::HexCriterion> {
+  static constexpr quality::HexCriterion kDefault = quality::HexCriterion::kMaxMinScaledJacobian;
+  static constexpr quality::HexCriterion kLaplacian = quality::HexCriterion::kMaxMinScaledJacobian;
+};
+
 /// A smoother: method plus criterion. Plain Laplacian does not use the
-/// criterion to accept moves; "lap" parses with maxmin-angle, which the
-/// driver then uses only for its per-pass statistics and early stop.
-struct SmoothSpec {
+/// criterion to accept moves; "lap" parses with maxmin-angle (tets) or
+/// maxmin-scaled-jacobian (hexes), which the driver then uses only for its
+/// per-pass statistics and early stop.
+template <typename C>
+struct BasicSmoothSpec {
   SmoothMethod method = SmoothMethod::kOptimize;
-  quality::Criterion criterion = quality::Criterion::kMaxMinSine;
+  C criterion = SmoothCriterionDefaults<C>::kDefault;
 
   /// True for the methods that accept a move only if it raises the local
   /// minimum of the criterion (everything but plain Laplacian).
   bool RequiresImprovement() const { return method != SmoothMethod::kLaplacian; }
 };
+using SmoothSpec = BasicSmoothSpec<quality::Criterion>;
+using HexSmoothSpec = BasicSmoothSpec<quality::HexCriterion>;
 
 /// "lap" for plain Laplacian, otherwise "<method>:<criterion>", e.g.
 /// "opt:maxmin-sine".
@@ -42,6 +65,9 @@ std::string ToString(const SmoothSpec& spec);
 /// criterion names of quality/criterion.h. Returns false (and leaves *spec
 /// unchanged) for anything else, including "lap:<c>" and a missing criterion.
 bool FromString(std::string_view text, SmoothSpec* spec);
+/// The same for hex meshes, e.g. "opt:maxmin-scaled-jacobian".
+std::string ToString(const HexSmoothSpec& spec);
+bool FromString(std::string_view text, HexSmoothSpec* spec);
 
 /// The order in which a pass visits the interior vertices.
 enum class SmoothOrder {

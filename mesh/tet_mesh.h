@@ -66,13 +66,28 @@ struct TaggedTriangle {
   int tag = 0;
 };
 
+/// The 8 vertex indices of a hexahedron in VTK order (mesh/hex_mesh.h).
+using HexCell = std::array<Index, 8>;
+using Quad = std::array<Index, 4>;
+
+/// A tagged quadrilateral as read from a file (boundary or interface quad).
+struct TaggedQuad {
+  Quad v{};
+  int tag = 0;
+};
+
 /// Raw mesh data as it comes from a file or a generator, before validation.
+/// A file may hold tets, hexes or both; TetMesh::Build uses the tets and
+/// triangles, HexMesh::Build the hexes and quads (mesh_io.h selects).
 struct MeshData {
   std::vector<Eigen::Vector3d> points;
   std::vector<int> vertex_tags;       ///< empty, or one per point
   std::vector<Tet> tets;
   std::vector<int> regions;           ///< empty, or one per tet
   std::vector<TaggedTriangle> triangles;  ///< tagged triangles (any order)
+  std::vector<HexCell> hexes;         ///< VTK corner order
+  std::vector<int> hex_regions;       ///< empty, or one per hex
+  std::vector<TaggedQuad> quads;      ///< tagged quadrilaterals (any order)
 };
 
 /// What TetMesh::Build found and did.

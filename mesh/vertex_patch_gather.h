@@ -1,6 +1,7 @@
 // Gathers the geometry of one vertex's star from the CSR incidence into
-// reusable buffers: the opposite faces that a quality::VertexPatch views, and
-// the distinct neighbour vertices that Laplacian smoothing averages.
+// reusable buffers: the opposite faces that a quality::VertexPatch views (tet
+// meshes), the hexes that a quality::HexVertexPatch views (hex meshes), and
+// the distinct edge neighbours that Laplacian smoothing averages (both).
 #pragma once
 
 #include <algorithm>
@@ -9,7 +10,9 @@
 
 #include <Eigen/Core>
 
+#include "mesh/hex_mesh.h"
 #include "mesh/tet_mesh.h"
+#include "quality/hex_patch.h"
 #include "quality/vertex_patch.h"
 
 namespace tetopt {
@@ -33,6 +36,22 @@ class VertexPatchGather {
     return faces_;
   }
 
+  /// The hexes incident to v with the corner that holds v. The span views an
+  /// internal buffer, valid until the next call.
+  std::span<const quality::HexAroundVertex> Hexes(const HexMesh& mesh, const VertexIncidence& incidence,
+                                                  Index v) {
+    const std::span<const Index> hexes = incidence.Of(v);
+    hexes_.resize(hexes.size());
+    for (std::size_t k = 0; k < hexes.size(); ++k) {
+      const HexCell& hex = mesh.HexVertices(hexes[k]);
+      for (int j = 0; j < 8; ++j) {
+        hexes_[k].corners[j] = mesh.Point(hex[j]);
+        if (hex[j] == v) hexes_[k].free_corner = j;
+      }
+    }
+    return hexes_;
+  }
+
   /// The distinct vertices that share a tet with v (v excluded), in
   /// increasing index order. Valid until the next call.
   std::span<const Index> Neighbours(const TetMesh& mesh, const VertexIncidence& incidence,
@@ -43,18 +62,35 @@ class VertexPatchGather {
         if (w != v) neighbours_.push_back(w);
       }
     }
+    return SortedUnique();
+  }
+
+  /// The distinct vertices joined to v by a hex edge, in increasing index
+  /// order. Valid until the next call.
+  std::span<const Index> Neighbours(const HexMesh& mesh, const VertexIncidence& incidence, Index v) {
+    neighbours_.clear();
+    for (const Index h : incidence.Of(v)) {
+      const HexCell& hex = mesh.HexVertices(h);
+      const int corner = static_cast<int>(std::find(hex.begin(), hex.end(), v) - hex.begin());
+      for (const int n : quality::kHexCornerNeighbors[corner]) neighbours_.push_back(hex[n]);
+    }
+    return SortedUnique();
+  }
+
+ private:
+  std::span<const Index> SortedUnique() {
     std::sort(neighbours_.begin(), neighbours_.end());
     neighbours_.erase(std::unique(neighbours_.begin(), neighbours_.end()), neighbours_.end());
     return neighbours_;
   }
 
- private:
   /// The corner of tet that holds v (the tet comes from v's incidence).
   static int CornerOf(const Tet& tet, Index v) {
     return tet[0] == v ? 0 : tet[1] == v ? 1 : tet[2] == v ? 2 : 3;
   }
 
   std::vector<quality::OppositeFace> faces_;
+  std::vector<quality::HexAroundVertex> hexes_;
   std::vector<Index> neighbours_;
 };
 

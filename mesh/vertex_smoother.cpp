@@ -32,6 +32,10 @@ SmoothTopology SmoothTopology::Build(const TetMesh& mesh) {
   return {BuildIncidence(mesh), mesh.BoundaryVertexFlags()};
 }
 
+SmoothTopology SmoothTopology::Build(const HexMesh& mesh) {
+  return {BuildIncidence(mesh), mesh.BoundaryVertexFlags()};
+}
+
 std::int64_t SmoothCounters::Calls() const {
   return std::accumulate(results.begin(), results.end(), std::int64_t{0});
 }
@@ -44,25 +48,30 @@ void SmoothCounters::Add(const SmoothCounters& other) {
   gradient_evaluations += other.gradient_evaluations;
 }
 
-MoveResult VertexSmoother::Move(Index v) {
+template <typename E>
+MoveResult BasicVertexSmoother<E>::Move(Index v) {
   const MoveResult result = TryMove(v);
   ++counters_.results[static_cast<int>(result)];
   return result;
 }
 
-double VertexSmoother::LocalMinimum(Index v) { return PatchOf(v).MinValue(mesh_.Point(v)); }
-
-SmoothPatch VertexSmoother::PatchOf(Index v) {
-  const auto faces = gather_.Faces(mesh_, topology_.incidence, v);
-  const quality::CriterionMeasure measure(spec_.criterion);
-  const SmoothPatch with_margin(faces, measure, orient_);
-  if (orient_.tolerance == 0.0 || with_margin.IsFeasible(mesh_.Point(v))) return with_margin;
-  return SmoothPatch(faces, measure, SmoothOrient{0.0});
+template <typename E>
+double BasicVertexSmoother<E>::LocalMinimum(Index v) {
+  return PatchOf(v).MinValue(mesh_.Point(v));
 }
 
-MoveResult VertexSmoother::TryMove(Index v) {
+template <typename E>
+typename E::Patch BasicVertexSmoother<E>::PatchOf(Index v) {
+  const auto cells = E::Gather(gather_, mesh_, topology_.incidence, v);
+  const Patch with_margin = E::MakePatch(cells, spec_.criterion, orient_);
+  if (orient_.tolerance == 0.0 || with_margin.IsFeasible(mesh_.Point(v))) return with_margin;
+  return E::MakePatch(cells, spec_.criterion, SmoothOrient{0.0});
+}
+
+template <typename E>
+MoveResult BasicVertexSmoother<E>::TryMove(Index v) {
   if (!topology_.IsMovable(v)) return MoveResult::kConstrained;
-  const SmoothPatch patch = PatchOf(v);
+  const Patch patch = PatchOf(v);
   const Eigen::Vector3d current = mesh_.Point(v);
   constexpr double kUnknown = std::numeric_limits<double>::quiet_NaN();
   Proposal proposal{current, kUnknown, kUnknown};
@@ -80,8 +89,14 @@ MoveResult VertexSmoother::TryMove(Index v) {
   return MoveResult::kApplied;
 }
 
-std::unique_ptr<VertexSmoother> MakeVertexSmoother(const SmoothOptions& options, TetMesh& mesh,
-                                                   const SmoothTopology& topology) {
+template class BasicVertexSmoother<TetElement>;
+template class BasicVertexSmoother<HexElement>;
+
+namespace {
+
+template <typename Options, typename Mesh>
+auto MakeSmoother(const Options& options, Mesh& mesh, const SmoothTopology& topology)
+    -> decltype(MakeOptimizeSmoother(options, mesh, topology)) {
   switch (options.spec.method) {
     case SmoothMethod::kLaplacian:
     case SmoothMethod::kSmartLaplacian:
@@ -92,6 +107,18 @@ std::unique_ptr<VertexSmoother> MakeVertexSmoother(const SmoothOptions& options,
       return MakeCeresSmoother(options, mesh, topology);
   }
   return nullptr;
+}
+
+}  // namespace
+
+std::unique_ptr<VertexSmoother> MakeVertexSmoother(const SmoothOptions& options, TetMesh& mesh,
+                                                   const SmoothTopology& topology) {
+  return MakeSmoother(options, mesh, topology);
+}
+
+std::unique_ptr<HexVertexSmoother> MakeVertexSmoother(const HexSmoothOptions& options, HexMesh& mesh,
+                                                      const SmoothTopology& topology) {
+  return MakeSmoother(options, mesh, topology);
 }
 
 }  // namespace tetopt

@@ -2,10 +2,11 @@
 // (internal to mesh/): cell types, the names of the tag arrays, and the
 // assembly of MeshData from a VTK cell list.
 //
-// Cell type 10 is the linear tet, 5 the triangle. Tets and triangles are
-// kept; volume cells we cannot represent (hexahedra, wedges, pyramids,
-// quadratic cells) are rejected; other cells (vertices, lines, quads, ...)
-// are skipped. The region of a tet and the tag of a triangle come from an
+// Cell type 10 is the linear tet, 5 the triangle, 12 the hexahedron (VTK
+// corner order, mesh/hex_mesh.h), 9 the quad. These are kept; volume cells
+// we cannot represent (voxels, wedges, pyramids, quadratic cells) are
+// rejected; other cells (vertices, lines, polygons, ...) are skipped. The
+// region of a tet or hex and the tag of a triangle or quad come from an
 // integer cell-data array, the first found of kRegionArrays /
 // kTagArrays; vertex tags from the point-data array kVertexTagArray.
 #pragma once
@@ -21,7 +22,9 @@
 namespace tetopt {
 
 inline constexpr int kVtkTriangle = 5;
+inline constexpr int kVtkQuad = 9;
 inline constexpr int kVtkTet = 10;
+inline constexpr int kVtkHex = 12;
 
 inline constexpr std::string_view kRegionArrays[] = {"region", "tag", "gmsh:physical", "medit:ref",
                                                      "CellEntityIds"};
@@ -52,25 +55,28 @@ struct VtkIntArray {
   std::vector<int> values;
 };
 
-/// Appends the tets and triangles of `cells` to `out`, with point indices
-/// shifted by `point_offset`, regions and tags from the preferred arrays of
-/// `cell_arrays` (which have one value per cell). `fail(cell, message)`
-/// must throw; it is called for a tet or triangle with the wrong number of
-/// points.
+/// Appends the tets, hexes, triangles and quads of `cells` to `out`, with
+/// point indices shifted by `point_offset`, regions and tags from the
+/// preferred arrays of `cell_arrays` (which have one value per cell).
+/// `fail(cell, message)` must throw; it is called for a kept cell with the
+/// wrong number of points.
 void AppendVtkCells(const VtkCells& cells, const std::vector<VtkIntArray>& cell_arrays,
                     Index point_offset, MeshData& out,
                     const std::function<void(std::size_t, const std::string&)>& fail);
 
-/// The writers' cell list: tets first, then triangles.
+/// The writers' cell list: tets, hexes, triangles, then quads.
 VtkCells MakeVtkCells(const MeshData& data);
 
-/// One value per written cell (tets, then triangles) of `tet_values`, a
-/// per-tet array; triangle i takes the value of tet triangle_tet[i].
+/// One value per written cell (tets, hexes, triangles, quads) of
+/// `volume_values`, one per tet then one per hex; triangle i takes the value
+/// of tet triangle_tet[i], quad j that of hex quad_hex[j].
 template <typename T>
-std::vector<T> PerVtkCell(const std::vector<T>& tet_values, const std::vector<Index>& triangle_tet) {
-  std::vector<T> v(tet_values);
-  v.reserve(tet_values.size() + triangle_tet.size());
-  for (Index t : triangle_tet) v.push_back(tet_values[t]);
+std::vector<T> PerVtkCell(const std::vector<T>& volume_values, const std::vector<Index>& triangle_tet,
+                          const std::vector<Index>& quad_hex = {}, std::size_t num_tets = 0) {
+  std::vector<T> v(volume_values);
+  v.reserve(volume_values.size() + triangle_tet.size() + quad_hex.size());
+  for (Index t : triangle_tet) v.push_back(volume_values[t]);
+  for (Index h : quad_hex) v.push_back(volume_values[num_tets + h]);
   return v;
 }
 

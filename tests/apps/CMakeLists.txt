@@ -14,3 +14,6 @@ add_test(NAME study:html_renders_in_chromium
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/study_html_chromium.sh $<TARGET_FILE:tetopt>
                  ${CMAKE_CURRENT_BINARY_DIR}/study_html)
 set_tests_properties(study:html_renders_in_chromium PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+tetopt_add_test(test_cli_hex SOURCES test_cli_hex.cpp LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(test_cli_hex PRIVATE TETOPT_EXE="$<TARGET_FILE:tetopt>")
+add_dependencies(test_cli_hex tetopt)

@@ -371,7 +371,7 @@ TEST_CASE("every hostile file gives a one-line error naming the file", "[io][bad
     const std::string name = (ext == ".node" || ext == ".ele") ? p.stem().string() : p.filename().string();
     std::string message;
     try {
-      ReadMesh(p.string());
+      ReadAnyMesh(p.string());
     } catch (const Error& err) {
       message = err.what();
     }

@@ -1,0 +1,70 @@
+#include <cstdio>
+#include <string>
+#include <utility>
+
+#include <nlohmann/json.hpp>
+
+#include "apps/improve_hex.h"
+#include "apps/smooth_report.h"
+#include "mesh/atomic_file.h"
+#include "mesh/error.h"
+#include "mesh/hex_quality_report.h"
+#include "mesh/mesh_io.h"
+#include "mesh/smooth.h"
+
+namespace tetopt::app {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+HexSmoothOptions ParseHexSmoothArgs(const HexImproveArgs& a) {
+  HexSmoothOptions o;
+  if (!FromString(a.smooth, &o.spec))
+    throw Error("unknown hex smoother '" + a.smooth +
+                "' in --smooth (lap, smartlap:maxmin-scaled-jacobian, opt:maxmin-scaled-jacobian, "
+                "ceres:maxmin-scaled-jacobian)");
+  if (!FromString(a.order, &o.order))
+    throw Error("unknown order '" + a.order + "' in --order (mesh, worst-first)");
+  if (a.passes < 0) throw Error("--passes must be >= 0");
+  o.passes = a.passes;
+  o.min_pass_improvement = a.min_pass_improvement;
+  o.ceres.sharpness = a.sharpness;
+  return o;
+}
+
+}  // namespace
+
+void RunImproveHex(HexMesh mesh, const HexImproveArgs& a) {
+  const bool smooth = !a.smooth.empty();
+  const HexSmoothOptions options = smooth ? ParseHexSmoothArgs(a) : HexSmoothOptions{};
+  Json report;
+  report["input"] = a.input;
+  report["output"] = a.output;
+  report["element"] = "hex";
+  const HexQualityReport before = ComputeQualityReport(mesh);
+  report["before"] = Json::parse(QualityReportJson(before));
+  HexQualityReport smoothed = before;
+  if (smooth) {
+    const HexSmoothSummary summary = SmoothMesh(mesh, options, [&options](const HexSmoothPassStats& p) {
+      std::fprintf(stderr, "%s\n", SmoothPassLine(options.spec, options.passes, p).c_str());
+    });
+    std::fprintf(stderr, "tetopt: smooth %s: %s after %zu passes, %d interior vertices, %.4f s\n",
+                 ToString(options.spec).c_str(), ToString(summary.termination), summary.passes.size(),
+                 summary.interior_vertices, summary.seconds);
+    smoothed = summary.after;
+    report["smooth"] = SmoothReportJson(options, summary);
+  }
+  const HexQualityReport after = ComputeQualityReport(mesh);
+  report["after"] = Json::parse(QualityReportJson(after));
+  WriteMesh(mesh, a.output);
+  if (a.json == "-") {
+    std::printf("%s\n", report.dump(2).c_str());
+    return;
+  }
+  if (!a.json.empty()) WriteFileAtomically(a.json, report.dump(2) + "\n");
+  std::printf("%s\n%s\n", HexQualityTableHeader().c_str(), QualityTableRow("before", before).c_str());
+  if (smooth) std::printf("%s\n", QualityTableRow("smooth " + ToString(options.spec), smoothed).c_str());
+  std::printf("%s\n", QualityTableRow("after", after).c_str());
+}
+
+}  // namespace tetopt::app

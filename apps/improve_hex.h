@@ -1,0 +1,26 @@
+// `tetopt improve` on a hex mesh: smoothing only (there is no hex
+// swapping), with the same options, progress lines and JSON report layout
+// as the tet pipeline.
+#pragma once
+
+#include <string>
+
+#include "mesh/hex_mesh.h"
+
+namespace tetopt::app {
+
+struct HexImproveArgs {
+  std::string input, output;
+  std::string json;    ///< report path, "-" for stdout, empty for none
+  std::string smooth;  ///< smoothing spec, e.g. "opt:maxmin-scaled-jacobian"; empty: none
+  int passes = 6;
+  std::string order;
+  double min_pass_improvement = 0.0;
+  double sharpness = 0.0;
+};
+
+/// Smooths `mesh` (read from a.input) and writes it to a.output. Throws
+/// tetopt::Error for a tet criterion or a bad option.
+void RunImproveHex(HexMesh mesh, const HexImproveArgs& a);
+
+}  // namespace tetopt::app

@@ -1,0 +1,136 @@
+// Hex meshes on the command line: generate hexgrid, quality (table, JSON,
+// SVG), convert, improve (smoothing only), mixed files and inverted input.
+#include <catch2/catch.hpp>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace fs = std::filesystem;
+using Json = nlohmann::json;
+
+namespace {
+
+struct Run {
+  int status = -1;
+  std::string out, err;
+};
+
+std::string Slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+fs::path Scratch() {
+  const fs::path dir = fs::temp_directory_path() / ("tetopt_cli_hex_" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  return dir;
+}
+
+Run Tetopt(const std::string& args) {
+  static int counter = 0;
+  const fs::path out = Scratch() / ("out" + std::to_string(counter) + ".txt");
+  const fs::path err = Scratch() / ("err" + std::to_string(counter++) + ".txt");
+  const std::string cmd = std::string(TETOPT_EXE) + " " + args + " >" + out.string() + " 2>" + err.string();
+  const int raw = std::system(cmd.c_str());
+  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, Slurp(out), Slurp(err)};
+}
+
+std::string Bad(const std::string& name) { return std::string(TETOPT_TEST_DATA) + "/bad/" + name; }
+
+}  // namespace
+
+TEST_CASE("generate hexgrid, quality and improve a hex mesh") {
+  const std::string grid = (Scratch() / "grid.vtu").string();
+  Run g = Tetopt("generate hexgrid --n 6 --perturb 0.4 --seed 2 -o " + grid);
+  REQUIRE(g.status == 0);
+  CHECK_THAT(g.err, Catch::Contains("216 hexes"));
+
+  Run q = Tetopt("quality " + grid + " --json --svg " + (Scratch() / "sj.svg").string());
+  REQUIRE(q.status == 0);
+  const Json before = Json::parse(q.out);
+  CHECK(before["element"] == "hex");
+  CHECK(before["hexes"] == 216);
+  CHECK(before["inverted"] == 0);
+  CHECK(before["histogram"].size() == 100);
+  CHECK(before["min_scaled_jacobian"].get<double>() < before["max_scaled_jacobian"].get<double>());
+  for (const char* key : {"pct_below_0_2", "pct_below_0_5", "pct_below_0_8"}) CHECK(before.contains(key));
+  CHECK_THAT(Slurp(Scratch() / "sj.svg"), Catch::StartsWith("<svg") && Catch::Contains("corner scaled Jacobian"));
+
+  Run t = Tetopt("quality " + grid);
+  CHECK(t.status == 0);
+  CHECK_THAT(t.out, Catch::Contains("min sJ") && Catch::Contains("inverted"));
+
+  const std::string out = (Scratch() / "better.mesh").string();
+  Run i = Tetopt("improve " + grid + " -o " + out + " --smooth opt:maxmin-scaled-jacobian --passes 3 --json -");
+  REQUIRE(i.status == 0);
+  const Json report = Json::parse(i.out);
+  CHECK(report["element"] == "hex");
+  CHECK(report["after"]["inverted"] == 0);
+  CHECK(report["after"]["min_scaled_jacobian"].get<double>() > before["min_scaled_jacobian"].get<double>());
+  CHECK(report["smooth"]["spec"] == "opt:maxmin-scaled-jacobian");
+  CHECK(report["smooth"]["passes"].size() == 3);
+  CHECK(report["smooth"]["fixed_floor"].contains("hexes"));
+  CHECK_THAT(i.err, Catch::Contains("pass 3/3") && Catch::Contains("scaled Jacobian"));
+  Run q2 = Tetopt("quality " + out + " --json");
+  REQUIRE(q2.status == 0);
+  CHECK(Json::parse(q2.out)["min_scaled_jacobian"] == report["after"]["min_scaled_jacobian"]);
+}
+
+TEST_CASE("hex command errors are one line with exit status 2") {
+  const std::string grid = (Scratch() / "g.mesh").string();
+  REQUIRE(Tetopt("generate hexgrid --n 3 --perturb 0.2 -o " + grid).status == 0);
+  const std::string out = (Scratch() / "never.mesh").string();
+  for (const std::string& args :
+       {"improve " + grid + " -o " + out + " --smooth opt:maxmin-sine",
+        "improve " + grid + " -o " + out + " --swap insphere",
+        "improve " + Bad("medit_hex_inverted.mesh") + " -o " + out + " --smooth lap",
+        "improve " + Bad("medit_hexahedra.mesh") + " -o " + out + " --smooth lap",
+        "quality " + grid + " --element tri",
+        "generate hexgrid --n 0 -o " + out}) {
+    INFO(args);
+    fs::remove(out);
+    const Run r = Tetopt(args);
+    CHECK(r.status == 2);
+    CHECK_THAT(r.err, Catch::StartsWith("tetopt: error: "));
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+    CHECK_FALSE(fs::exists(out));
+  }
+  const Run inverted = Tetopt("improve " + Bad("medit_hex_inverted.mesh") + " -o " + out + " --smooth lap");
+  CHECK_THAT(inverted.err, Catch::Contains("hex 0 (0-based): corner 0 has a non-positive Jacobian"));
+}
+
+TEST_CASE("quality counts inverted hexes instead of refusing them") {
+  const Run r = Tetopt("quality " + Bad("medit_hex_inverted.mesh") + " --json");
+  REQUIRE(r.status == 0);
+  const Json j = Json::parse(r.out);
+  CHECK(j["inverted"] == 1);
+  CHECK(j["inverted_corners"] == 8);
+  CHECK(j["min_scaled_jacobian"].get<double>() < 0);
+  CHECK_THAT(r.err, Catch::Contains("warning") && Catch::Contains("non-positive Jacobian"));
+}
+
+TEST_CASE("the element option picks one type from a mixed file") {
+  const std::string mixed = Bad("medit_hexahedra.mesh");
+  const Run hex = Tetopt("quality " + mixed + " --element hex --json");
+  REQUIRE(hex.status == 0);
+  CHECK(Json::parse(hex.out)["hexes"] == 1);
+  const Run tet = Tetopt("quality " + mixed + " --element tet --json");
+  REQUIRE(tet.status == 0);
+  CHECK(Json::parse(tet.out)["tets"] == 6);
+  const std::string vtu = (Scratch() / "one_hex.vtu").string();
+  REQUIRE(Tetopt("convert " + mixed + " " + vtu + " --element hex --cell-quality").status == 0);
+  CHECK_THAT(Slurp(vtu), Catch::Contains("min_scaled_jacobian"));
+  const Run back = Tetopt("quality " + vtu + " --json");
+  REQUIRE(back.status == 0);
+  CHECK(Json::parse(back.out)["min_scaled_jacobian"] == 1.0);
+}
