@@ -1,7 +1,7 @@
 // Cost per call of the exact predicates on random, nearly coplanar, exactly
 // cospherical and nearly cospherical inputs, and the fraction of calls that
-// each stage decides (counters filter / expansion / rational, as fractions
-// of the inputs).
+// each stage decides (counters filter / differences / expansion / rational,
+// as fractions of the inputs).
 //
 //   build/bench/bench_predicates
 #include <benchmark/benchmark.h>
@@ -83,11 +83,34 @@ std::vector<std::array<Vec, 5>> CosphericalGridSets() {
   return sets;
 }
 
-enum InputKind { kRandom, kNearlyCoplanar, kCosphericalGrid, kNearlyCospherical, kNumKinds };
+// Points on the face z = 0 of the unit box, half of them on its edges y = 0
+// or y = 1 (rand2's vertices were projected onto the box's faces and edges):
+// exactly coplanar, so Orient3d is 0 and never decided by the filter.
+std::vector<std::array<Vec, 5>> BoxFaceSets() {
+  std::mt19937_64 rng(15);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<std::array<Vec, 5>> sets(kNumInputs);
+  for (auto& s : sets) {
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      s[i] = Vec(u(rng), i % 2 == 0 ? u(rng) : static_cast<double>(rng() % 2), 0.0);
+    }
+  }
+  return sets;
+}
+
+enum InputKind {
+  kRandom,
+  kNearlyCoplanar,
+  kCosphericalGrid,
+  kNearlyCospherical,
+  kBoxFace,
+  kNumKinds
+};
 
 const std::vector<std::array<Vec, 5>>& Sets(int kind) {
   static const std::array<std::vector<std::array<Vec, 5>>, kNumKinds> sets = {
-      RandomSets(), NearlyCoplanarSets(), CosphericalGridSets(), NearlyCosphericalSets()};
+      RandomSets(), NearlyCoplanarSets(), CosphericalGridSets(), NearlyCosphericalSets(),
+      BoxFaceSets()};
   return sets[kind];
 }
 
@@ -95,7 +118,7 @@ const std::vector<std::array<Vec, 5>>& Sets(int kind) {
 template <class Staged>
 void ReportStages(benchmark::State& state, const std::vector<std::array<Vec, 5>>& sets,
                   Staged staged) {
-  std::array<double, 3> count{};
+  std::array<double, tetopt::kAllPredicateStages.size()> count{};
   for (const auto& s : sets) count[static_cast<int>(staged(s).stage)] += 1.0;
   for (const tetopt::PredicateStage stage : tetopt::kAllPredicateStages) {
     state.counters[tetopt::ToString(stage)] = count[static_cast<int>(stage)] / sets.size();
@@ -129,7 +152,8 @@ void BM_InSphere(benchmark::State& state) {
 }
 
 void InputKinds(benchmark::internal::Benchmark* b) {
-  // 0 random, 1 nearly coplanar, 2 exactly cospherical grid, 3 nearly cospherical
+  // 0 random, 1 nearly coplanar, 2 exactly cospherical grid, 3 nearly cospherical,
+  // 4 coplanar on a box face
   b->ArgName("input");
   for (int kind = 0; kind < kNumKinds; ++kind) b->Arg(kind);
 }

@@ -14,18 +14,23 @@ namespace tetopt {
 
 /// Evaluation stages, cheapest first.
 enum class PredicateStage {
-  kFilter,     ///< double arithmetic with a certified forward error bound
-  kExpansion,  ///< exact floating-point expansions (after exact power-of-two scaling)
-  kRational,   ///< exact big-integer arithmetic (any finite input)
+  kFilter,       ///< double arithmetic with a certified forward error bound
+  kDifferences,  ///< exact expansions of products of the coordinate differences, when
+                 ///< every difference is an exact double (points on a common axis-aligned
+                 ///< plane or a grid, close points by Sterbenz); after the scaling of kExpansion
+  kExpansion,    ///< exact floating-point expansions (after exact power-of-two scaling)
+  kRational,     ///< exact big-integer arithmetic (any finite input)
 };
 
-inline constexpr std::array<PredicateStage, 3> kAllPredicateStages = {
-    PredicateStage::kFilter, PredicateStage::kExpansion, PredicateStage::kRational};
+inline constexpr std::array<PredicateStage, 4> kAllPredicateStages = {
+    PredicateStage::kFilter, PredicateStage::kDifferences, PredicateStage::kExpansion,
+    PredicateStage::kRational};
 
-/// The stage's name: "filter", "expansion" or "rational".
+/// The stage's name: "filter", "differences", "expansion" or "rational".
 constexpr const char* ToString(PredicateStage stage) {
   switch (stage) {
     case PredicateStage::kFilter: return "filter";
+    case PredicateStage::kDifferences: return "differences";
     case PredicateStage::kExpansion: return "expansion";
     case PredicateStage::kRational: return "rational";
   }

@@ -1,27 +1,33 @@
-// Exact predicates in three stages.
+// Exact predicates in four stages (predicate_stage.h).
 //
-// Stage 1 (filter): the determinant in double arithmetic and a certified
-// bound on its forward error, proportional to the permanent (the same
-// expression on absolute values). Magnitude guards keep the bound valid under
-// gradual underflow; overflow or non-finite input fails them.
+// Stage 1 (filter, inline in predicates.h): the determinant in double
+// arithmetic and a certified bound on its forward error, proportional to the
+// permanent (the same expression on absolute values). Magnitude guards keep
+// the bound valid under gradual underflow; overflow or non-finite input fails
+// them. Everything below runs only when the filter cannot decide.
 //
-// Stage 2 (expansions): the determinant exactly, on floating-point expansions
-// (mesh/expansion.h). That arithmetic is exact while no product loses bits
-// below 2^-1074 and nothing overflows. Every input double is a multiple of
-// its quantum 2^(ilogb(x) - 52), so every component of a degree-k quantity
-// is a multiple of Q^k for the smallest quantum Q, and Q^k >= 2^-1074 makes
-// every TwoProduct error representable; the magnitudes of all intermediates
-// are bounded by the permanent, at most 2^12 (2 max|x|)^k. Both hold when
-// every nonzero |x| lies in [2^lo, 2^(hi+1)) for the windows below. Inputs
-// that are all huge or all tiny are first scaled by a power of two into the
-// window: exact, and it multiplies the determinant by a positive factor.
-// Orientations use the exact two-component coordinate differences. InSphere
-// uses, in order: the differences when they are all doubles (grids), the
-// two-component differences with compressed intermediates, and, if those
-// grow past fixed caps, the raw coordinates (5x5 lifted determinant, with
-// stack buffers sized for any input, about 110 KB).
+// Stages 2 and 3 (differences, expansions): the determinant exactly, on
+// floating-point expansions (mesh/expansion.h). That arithmetic is exact
+// while no product loses bits below 2^-1074 and nothing overflows. Every
+// input double is a multiple of its quantum 2^(ilogb(x) - 52), so every
+// component of a degree-k quantity is a multiple of Q^k for the smallest
+// quantum Q, and Q^k >= 2^-1074 makes every TwoProduct error representable;
+// the magnitudes of all intermediates are bounded by the permanent, at most
+// 2^12 (2 max|x|)^k. Both hold when every nonzero |x| lies in
+// [2^lo, 2^(hi+1)) for the windows below. Inputs that are all huge or all
+// tiny are first scaled by a power of two into the window: exact, and it
+// multiplies the determinant by a positive factor. Then the coordinate
+// differences are formed exactly (TwoDiff). When every difference is a
+// double (its rounding error is 0: points sharing a coordinate, as on the
+// faces of a box, points on a grid, or points within a factor of two of each
+// other by Sterbenz's lemma), stage 2 multiplies those doubles out exactly,
+// which is short: at most 24 components for orient3d. Otherwise stage 3 uses
+// the two-component differences. InSphere's stage 3 uses, in order: the
+// two-component differences with compressed intermediates and, if those grow
+// past fixed caps, the raw coordinates (5x5 lifted determinant, with stack
+// buffers sized for any input, about 110 KB).
 //
-// Stage 3 (rational): inputs whose exponents span more than the window (for
+// Stage 4 (rational): inputs whose exponents span more than the window (for
 // example 1e-200 next to 1.0) are converted exactly to integers (all scaled
 // by one power of two) and evaluated with boost::multiprecision::cpp_int.
 //
@@ -45,122 +51,14 @@ namespace {
 using Vec = Eigen::Vector3d;
 using BigInt = boost::multiprecision::cpp_int;
 
-constexpr double kEpsilon = 0x1p-53;  // unit roundoff of double
-constexpr int kUndecided = 2;         // filter result when the sign is not certified
+using namespace predicates_internal;
 
 // ------------------------------------------------------------------ stage 1
-// Each monomial reaches the computed determinant through at most k roundings
-// (the coordinate differences included), so |computed - exact| <= gamma_k P
-// with gamma_k = k eps / (1 - k eps) and P the exact permanent; the computed
-// permanent P~ satisfies P <= P~ / (1 - gamma_k), and the bound itself is
-// rounded once. (k + 1) eps P~ covers all of that with a spare eps P~, which
-// absorbs the absolute error (at most 2^-1075, times the remaining factors)
-// of every product that underflows. k = 4 for orient2d (2 differences,
-// product, difference), 8 for orient3d (3 differences, 2 products, minor,
-// 2 sums), 16 for insphere (5 differences, square, 2 lift sums, 2 for the
-// minor, z product, 2 sums, lift product, 2 sums).
-constexpr double kOrient2dBound = 5.0 * kEpsilon;
-constexpr double kOrient3dBound = 9.0 * kEpsilon;
-constexpr double kInSphereBound = 17.0 * kEpsilon;
+// The filters are inline in predicates.h.
 
-// Underflow guards. orient2d: at most 2 * 2^-1075 of absolute error, far
-// below eps P~ >= 2^-953. orient3d: with |differences| <= 2^128 at most
-// 3 (2 * 2^128 + 1) 2^-1075 < 2^-944, below eps P~ >= 2^-883. insphere: at
-// most 2^8 (2^128)^3 2^-1075 = 2^-683, below eps P~ >= 2^-653. The upper
-// guards exclude overflow; NaN fails every comparison.
-constexpr double kOrient2dMinPermanent = 0x1p-900;
-constexpr double kOrient2dMaxPermanent = 0x1p+1000;
-constexpr double kOrient3dMinPermanent = 0x1p-830;
-constexpr double kInSphereMinPermanent = 0x1p-600;
-constexpr double kMaxFilterDifference = 0x1p+128;
-
-inline double MaxOf(double a, double b, double c) { return std::max(std::max(a, b), c); }
-
-inline int CertifiedSign(double det, double bound) {
-  if (det > bound) return 1;
-  if (-det > bound) return -1;
-  return kUndecided;
-}
-
-[[gnu::always_inline]] inline int Orient2dFilter(double ax, double ay, double bx, double by,
-                                                 double cx, double cy) {
-  const double ux = bx - ax, uy = by - ay;
-  const double vx = cx - ax, vy = cy - ay;
-  const double left = ux * vy, right = uy * vx;
-  const double det = left - right;
-  const double permanent = std::abs(left) + std::abs(right);
-  if (!(permanent >= kOrient2dMinPermanent && permanent <= kOrient2dMaxPermanent)) {
-    return kUndecided;
-  }
-  return CertifiedSign(det, kOrient2dBound * permanent);
-}
-
-[[gnu::always_inline]] inline int Orient3dFilter(const Vec& a, const Vec& b, const Vec& c,
-                                                 const Vec& d) {
-  const double ux = b[0] - a[0], uy = b[1] - a[1], uz = b[2] - a[2];
-  const double vx = c[0] - a[0], vy = c[1] - a[1], vz = c[2] - a[2];
-  const double wx = d[0] - a[0], wy = d[1] - a[1], wz = d[2] - a[2];
-  const double vywz = vy * wz, vzwy = vz * wy;
-  const double vzwx = vz * wx, vxwz = vx * wz;
-  const double vxwy = vx * wy, vywx = vy * wx;
-  const double det = ux * (vywz - vzwy) + uy * (vzwx - vxwz) + uz * (vxwy - vywx);
-  const double aux = std::abs(ux), auy = std::abs(uy), auz = std::abs(uz);
-  const double permanent = aux * (std::abs(vywz) + std::abs(vzwy)) +
-                           auy * (std::abs(vzwx) + std::abs(vxwz)) +
-                           auz * (std::abs(vxwy) + std::abs(vywx));
-  const double max_difference =
-      std::max(MaxOf(aux, auy, auz), std::max(MaxOf(std::abs(vx), std::abs(vy), std::abs(vz)),
-                                              MaxOf(std::abs(wx), std::abs(wy), std::abs(wz))));
-  if (!(permanent >= kOrient3dMinPermanent && max_difference <= kMaxFilterDifference)) {
-    return kUndecided;
-  }
-  return CertifiedSign(det, kOrient3dBound * permanent);
-}
-
-// Evaluates det[[|p - e|^2, p - e]] over the rows p = a, b, c, d (see
-// InSphereFromDifferences) by cofactors along the lift column.
-[[gnu::always_inline]] inline int InSphereFilter(const Vec& a, const Vec& b, const Vec& c,
-                                                 const Vec& d, const Vec& e) {
-  const double ax = a[0] - e[0], ay = a[1] - e[1], az = a[2] - e[2];
-  const double bx = b[0] - e[0], by = b[1] - e[1], bz = b[2] - e[2];
-  const double cx = c[0] - e[0], cy = c[1] - e[1], cz = c[2] - e[2];
-  const double dx = d[0] - e[0], dy = d[1] - e[1], dz = d[2] - e[2];
-  // xy minors m_ij = x_i y_j - y_i x_j, as product pairs.
-  const double axby = ax * by, bxay = bx * ay, axcy = ax * cy, cxay = cx * ay;
-  const double axdy = ax * dy, dxay = dx * ay, bxcy = bx * cy, cxby = cx * by;
-  const double bxdy = bx * dy, dxby = dx * by, cxdy = cx * dy, dxcy = dx * cy;
-  const double ab = axby - bxay, ac = axcy - cxay, ad = axdy - dxay;
-  const double bc = bxcy - cxby, bd = bxdy - dxby, cd = cxdy - dxcy;
-  // 3x3 determinants of the other three rows, expanded along z.
-  const double bcd = bz * cd - cz * bd + dz * bc;
-  const double acd = az * cd - cz * ad + dz * ac;
-  const double abd = az * bd - bz * ad + dz * ab;
-  const double abc = az * bc - bz * ac + cz * ab;
-  const double alift = ax * ax + ay * ay + az * az;
-  const double blift = bx * bx + by * by + bz * bz;
-  const double clift = cx * cx + cy * cy + cz * cz;
-  const double dlift = dx * dx + dy * dy + dz * dz;
-  const double det = (alift * bcd - blift * acd) + (clift * abd - dlift * abc);
-
-  const double aaz = std::abs(az), abz = std::abs(bz), acz = std::abs(cz), adz = std::abs(dz);
-  const double pab = std::abs(axby) + std::abs(bxay), pac = std::abs(axcy) + std::abs(cxay);
-  const double pad = std::abs(axdy) + std::abs(dxay), pbc = std::abs(bxcy) + std::abs(cxby);
-  const double pbd = std::abs(bxdy) + std::abs(dxby), pcd = std::abs(cxdy) + std::abs(dxcy);
-  const double pbcd = abz * pcd + acz * pbd + adz * pbc;
-  const double pacd = aaz * pcd + acz * pad + adz * pac;
-  const double pabd = aaz * pbd + abz * pad + adz * pab;
-  const double pabc = aaz * pbc + abz * pac + acz * pab;
-  const double permanent = (alift * pbcd + blift * pacd) + (clift * pabd + dlift * pabc);
-  const double max_difference = std::max(
-      std::max(MaxOf(std::abs(ax), std::abs(ay), aaz), MaxOf(std::abs(bx), std::abs(by), abz)),
-      std::max(MaxOf(std::abs(cx), std::abs(cy), acz), MaxOf(std::abs(dx), std::abs(dy), adz)));
-  if (!(permanent >= kInSphereMinPermanent && max_difference <= kMaxFilterDifference)) {
-    return kUndecided;
-  }
-  return CertifiedSign(det, kInSphereBound * permanent);
-}
-
-// ------------------------------------------------------------------ stage 2
+// ------------------------------------------------------------------ stages 2, 3
+// The stage functions of orient3d and insphere are kept out of line, so
+// that profiles count the calls of each stage (their cost dwarfs a call).
 // Exponent windows [lo, hi] for nonzero |inputs| (see the file comment):
 // degree k needs k (lo - 52) >= -1074 and k (hi + 2) + 12 < 1024.
 struct Window {
@@ -240,26 +138,69 @@ Expansion<6> Lift(const double* p) {
   return r;
 }
 
-int Orient2dExpansion(const double (&p)[3][2]) {
-  const Expansion<2> ux = ExactDifference(p[1][0], p[0][0]);
-  const Expansion<2> uy = ExactDifference(p[1][1], p[0][1]);
-  const Expansion<2> vx = ExactDifference(p[2][0], p[0][0]);
-  const Expansion<2> vy = ExactDifference(p[2][1], p[0][1]);
+// Exact coordinate differences of the points p[1..n) from p[0]; *exact is
+// set to whether every one is a double, hi[][] to their leading components.
+template <int N, int D>
+void Differences(const double (&p)[N][D], Expansion<2> (&u)[N - 1][D], double (&hi)[N - 1][D],
+                 bool* exact) {
+  bool all = true;
+  for (int i = 0; i + 1 < N; ++i) {
+    for (int k = 0; k < D; ++k) {
+      u[i][k] = ExactDifference(p[i + 1][k], p[0][k]);
+      hi[i][k] = u[i][k].n == 0 ? 0.0 : u[i][k].c[u[i][k].n - 1];
+      all = all && u[i][k].n <= 1;
+    }
+  }
+  *exact = all;
+}
+
+// Stage 2: ux vy - uy vx of double differences u, v.
+int Orient2dFromDoubleDifferences(const double (&u)[2][2]) {
+  const Expansion<2> left = ExactProduct(u[0][0], u[1][1]);
+  const Expansion<2> right = ExactProduct(-u[0][1], u[1][0]);
+  Expansion<4> det;
+  Add(left, right, &det);
+  return det.Sign();
+}
+
+// Stage 3: the same of two-component differences.
+int Orient2dExpansion(const Expansion<2> (&u)[2][2]) {
   Expansion<8> left, right;
-  Multiply(ux, vy, &left);
-  Multiply(uy, vx, &right);
+  Multiply(u[0][0], u[1][1], &left);
+  Multiply(u[0][1], u[1][0], &right);
   Negate(&right);
   Expansion<16> det;
   Add(left, right, &det);
   return det.Sign();
 }
 
-// det[u, v, w] of the exact differences u = b - a, v = c - a, w = d - a.
-int Orient3dExpansion(const double (&p)[4][3]) {
-  Expansion<2> u[3][3];
-  for (int i = 0; i < 3; ++i) {
-    for (int k = 0; k < 3; ++k) u[i][k] = ExactDifference(p[i + 1][k], p[0][k]);
+// Stage 2: det[u, v, w] of double differences, expanded along u: three
+// exact 2x2 minors of v, w (4 components each) scaled by u's components.
+[[gnu::noinline]] int Orient3dFromDoubleDifferences(const double (&u)[3][3]) {
+  Expansion<8> terms[3];
+  for (int k = 0; k < 3; ++k) {
+    const int k1 = (k + 1) % 3;
+    const int k2 = (k + 2) % 3;
+    if (u[0][k] == 0.0) {
+      terms[k].n = 0;
+      continue;
+    }
+    const Expansion<2> plus = ExactProduct(u[1][k1], u[2][k2]);
+    const Expansion<2> minus = ExactProduct(-u[1][k2], u[2][k1]);
+    Expansion<4> minor;
+    Add(plus, minus, &minor);
+    Scale(minor, u[0][k], &terms[k]);
   }
+  Expansion<16> partial;
+  Add(terms[0], terms[1], &partial);
+  Expansion<24> det;
+  Add(partial, terms[2], &det);
+  return det.Sign();
+}
+
+// Stage 3: det[u, v, w] of the exact differences u = b - a, v = c - a,
+// w = d - a.
+[[gnu::noinline]] int Orient3dExpansion(const Expansion<2> (&u)[3][3]) {
   Expansion<64> terms[3];
   for (int k = 0; k < 3; ++k) {
     const int k1 = (k + 1) % 3;
@@ -283,11 +224,12 @@ int Orient3dExpansion(const double (&p)[4][3]) {
 // Rows other than i of a 4-row determinant, in order.
 constexpr int kOtherRows[4][3] = {{1, 2, 3}, {0, 2, 3}, {0, 1, 3}, {0, 1, 2}};
 
-// det[[|d_i|^2, d_i]] when every difference d_i = p_i - e is a double (the
-// usual case of near-degenerate inputs: Sterbenz, or points on a grid):
+// Stage 2: det[[|d_i|^2, d_i]] when every difference d_i = p_i - e is a
+// double (the usual case of near-degenerate inputs: Sterbenz, or points on a
+// grid):
 // sum_i (-1)^i |d_i|^2 det3(other rows), each 3x3 determinant compressed
 // before it is multiplied by its lift.
-int InSphereFromDoubleDifferences(const double (&d)[4][3]) {
+[[gnu::noinline]] int InSphereFromDoubleDifferences(const double (&d)[4][3]) {
   Expansion<4> m[4][4];
   for (int i = 0; i < 4; ++i) {
     for (int j = i + 1; j < 4; ++j) m[i][j] = MinorXY(d[i], d[j]);
@@ -322,7 +264,7 @@ constexpr int kTermCap = 16;
 // The same from exact two-component differences d_i = p_i - e, compressing
 // every intermediate to keep it short. Returns false if a compressed length
 // exceeds its cap.
-bool InSphereFromDifferences(const Expansion<2> (&d)[4][3], int* sign) {
+[[gnu::noinline]] bool InSphereFromDifferences(const Expansion<2> (&d)[4][3], int* sign) {
   Expansion<16> m[4][4];  // xy minors
   for (int i = 0; i < 4; ++i) {
     for (int j = i + 1; j < 4; ++j) {
@@ -430,23 +372,7 @@ int InSphereFromCoordinates(const double (&p)[5][3]) {
   return acc->Sign();
 }
 
-int InSphereExpansion(const double (&p)[5][3]) {
-  Expansion<2> d[4][3];
-  double hi[4][3];
-  bool exact = true;
-  for (int i = 0; i < 4; ++i) {
-    for (int k = 0; k < 3; ++k) {
-      d[i][k] = ExactDifference(p[i][k], p[4][k]);
-      hi[i][k] = d[i][k].n == 0 ? 0.0 : d[i][k].c[d[i][k].n - 1];
-      exact = exact && d[i][k].n <= 1;
-    }
-  }
-  if (exact) return InSphereFromDoubleDifferences(hi);
-  int sign = 0;
-  return InSphereFromDifferences(d, &sign) ? sign : InSphereFromCoordinates(p);
-}
-
-// ------------------------------------------------------------------ stage 3
+// ------------------------------------------------------------------ stage 4
 // out[i] = x[i] 2^-base, integers, where 2^base is the smallest quantum
 // (value of the last mantissa bit) among the nonzero x[i].
 void ToScaledIntegers(const double* x, int n, BigInt* out) {
@@ -513,15 +439,28 @@ int InSphereRational(const double (&p)[5][3]) {
 }
 
 // ------------------------------------------------------------ stage drivers
-// Kept out of line so that the filters inline into the public predicates.
+// True if stage `stage` is skipped when starting at `first`.
+constexpr bool Skips(PredicateStage first, PredicateStage stage) {
+  return static_cast<int>(first) > static_cast<int>(stage);
+}
+
+// Every stage after the filter, starting no earlier than `first`. Kept out
+// of line so that the filters inline into the callers.
 [[gnu::noinline]] PredicateOutcome Orient2dExact(const double (&p)[3][2], PredicateStage first) {
   double q[3][2];
   std::copy(&p[0][0], &p[0][0] + 6, &q[0][0]);
   if (!AllFinite(&q[0][0], 6)) return {0, PredicateStage::kFilter};
-  if (first != PredicateStage::kRational && ScaleIntoWindow(&q[0][0], 6, kOrient2dWindow)) {
-    return {Orient2dExpansion(q), PredicateStage::kExpansion};
+  if (Skips(first, PredicateStage::kExpansion) || !ScaleIntoWindow(&q[0][0], 6, kOrient2dWindow)) {
+    return {Orient2dRational(q), PredicateStage::kRational};
   }
-  return {Orient2dRational(q), PredicateStage::kRational};
+  Expansion<2> u[2][2];
+  double hi[2][2];
+  bool exact = false;
+  Differences(q, u, hi, &exact);
+  if (exact && !Skips(first, PredicateStage::kDifferences)) {
+    return {Orient2dFromDoubleDifferences(hi), PredicateStage::kDifferences};
+  }
+  return {Orient2dExpansion(u), PredicateStage::kExpansion};
 }
 
 [[gnu::noinline]] PredicateOutcome Orient3dExact(const Vec& a, const Vec& b, const Vec& c,
@@ -532,10 +471,18 @@ int InSphereRational(const double (&p)[5][3]) {
     for (int k = 0; k < 3; ++k) p[i][k] = (*points[i])[k];
   }
   if (!AllFinite(&p[0][0], 12)) return {0, PredicateStage::kFilter};
-  if (first != PredicateStage::kRational && ScaleIntoWindow(&p[0][0], 12, kOrient3dWindow)) {
-    return {Orient3dExpansion(p), PredicateStage::kExpansion};
+  if (Skips(first, PredicateStage::kExpansion) ||
+      !ScaleIntoWindow(&p[0][0], 12, kOrient3dWindow)) {
+    return {Orient3dRational(p), PredicateStage::kRational};
   }
-  return {Orient3dRational(p), PredicateStage::kRational};
+  Expansion<2> u[3][3];
+  double hi[3][3];
+  bool exact = false;
+  Differences(p, u, hi, &exact);
+  if (exact && !Skips(first, PredicateStage::kDifferences)) {
+    return {Orient3dFromDoubleDifferences(hi), PredicateStage::kDifferences};
+  }
+  return {Orient3dExpansion(u), PredicateStage::kExpansion};
 }
 
 [[gnu::noinline]] PredicateOutcome InSphereExact(const Vec& a, const Vec& b, const Vec& c,
@@ -546,10 +493,26 @@ int InSphereRational(const double (&p)[5][3]) {
     for (int k = 0; k < 3; ++k) p[i][k] = (*points[i])[k];
   }
   if (!AllFinite(&p[0][0], 15)) return {0, PredicateStage::kFilter};
-  if (first != PredicateStage::kRational && ScaleIntoWindow(&p[0][0], 15, kInSphereWindow)) {
-    return {InSphereExpansion(p), PredicateStage::kExpansion};
+  if (Skips(first, PredicateStage::kExpansion) ||
+      !ScaleIntoWindow(&p[0][0], 15, kInSphereWindow)) {
+    return {InSphereRational(p), PredicateStage::kRational};
   }
-  return {InSphereRational(p), PredicateStage::kRational};
+  Expansion<2> u[4][3];  // p_i - e
+  double hi[4][3];
+  bool exact = true;
+  for (int i = 0; i < 4; ++i) {
+    for (int k = 0; k < 3; ++k) {
+      u[i][k] = ExactDifference(p[i][k], p[4][k]);
+      hi[i][k] = u[i][k].n == 0 ? 0.0 : u[i][k].c[u[i][k].n - 1];
+      exact = exact && u[i][k].n <= 1;
+    }
+  }
+  if (exact && !Skips(first, PredicateStage::kDifferences)) {
+    return {InSphereFromDoubleDifferences(hi), PredicateStage::kDifferences};
+  }
+  int sign = 0;
+  if (InSphereFromDifferences(u, &sign)) return {sign, PredicateStage::kExpansion};
+  return {InSphereFromCoordinates(p), PredicateStage::kExpansion};
 }
 
 }  // namespace
@@ -587,17 +550,17 @@ PredicateOutcome Orient2dProjectedStaged(const Vec& a, const Vec& b, const Vec& 
   return Orient2dExact(p, first);
 }
 
-int Orient3d(const Vec& a, const Vec& b, const Vec& c, const Vec& d) {
-  const int sign = Orient3dFilter(a, b, c, d);
-  if (sign != kUndecided) return sign;
-  return Orient3dExact(a, b, c, d, PredicateStage::kExpansion).sign;
+namespace predicates_internal {
+
+int Orient3dAdaptive(const Vec& a, const Vec& b, const Vec& c, const Vec& d) {
+  return Orient3dExact(a, b, c, d, PredicateStage::kDifferences).sign;
 }
 
-int InSphere(const Vec& a, const Vec& b, const Vec& c, const Vec& d, const Vec& e) {
-  const int sign = InSphereFilter(a, b, c, d, e);
-  if (sign != kUndecided) return sign;
-  return InSphereExact(a, b, c, d, e, PredicateStage::kExpansion).sign;
+int InSphereAdaptive(const Vec& a, const Vec& b, const Vec& c, const Vec& d, const Vec& e) {
+  return InSphereExact(a, b, c, d, e, PredicateStage::kDifferences).sign;
 }
+
+}  // namespace predicates_internal
 
 int Orient2dProjected(const Vec& a, const Vec& b, const Vec& c, int drop_axis) {
   return Orient2dProjectedStaged(a, b, c, drop_axis, PredicateStage::kFilter).sign;

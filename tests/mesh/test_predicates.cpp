@@ -100,8 +100,10 @@ struct Tally {
   int cases = 0;
   int mismatches = 0;
   int zeros = 0;  // cases whose exact sign is 0
-  std::array<int, 3> stage{};
+  std::array<int, tetopt::kAllPredicateStages.size()> stage{};  // decided by each stage
   std::string first;
+
+  int Count(PredicateStage s) const { return stage[static_cast<int>(s)]; }
 
   template <std::size_t N>
   void Fail(const char* what, const std::array<Vec, N>& p, int expected, int got) {
@@ -341,8 +343,8 @@ TEST_CASE("random inputs agree with exact rationals", "[predicates]") {
   RequireClean(sphere);
   RequireClean(flat);
   // Well-conditioned random inputs are the filter's job.
-  CHECK(orient.stage[0] > 99 * orient.cases / 100);
-  CHECK(sphere.stage[0] > 99 * sphere.cases / 100);
+  CHECK(orient.Count(PredicateStage::kFilter) > 99 * orient.cases / 100);
+  CHECK(sphere.Count(PredicateStage::kFilter) > 99 * sphere.cases / 100);
 }
 
 TEST_CASE("coplanar points, exact and perturbed by ulps", "[predicates]") {
@@ -357,7 +359,8 @@ TEST_CASE("coplanar points, exact and perturbed by ulps", "[predicates]") {
   RequireClean(orient);
   RequireClean(flat);
   CHECK(orient.zeros > orient.cases / 4);  // the exact half really is degenerate
-  CHECK(orient.stage[1] > 0);
+  CHECK(orient.Count(PredicateStage::kDifferences) > 0);
+  CHECK(flat.Count(PredicateStage::kDifferences) > 0);
 }
 
 TEST_CASE("cospherical points, exact and perturbed by ulps", "[predicates]") {
@@ -376,7 +379,10 @@ TEST_CASE("cospherical points, exact and perturbed by ulps", "[predicates]") {
   }
   RequireClean(sphere);
   RequireClean(orient);
-  CHECK(sphere.stage[1] > sphere.cases / 2);
+  CHECK(sphere.Count(PredicateStage::kDifferences) + sphere.Count(PredicateStage::kExpansion) >
+        sphere.cases / 2);
+  CHECK(sphere.Count(PredicateStage::kDifferences) > 0);
+  CHECK(sphere.Count(PredicateStage::kExpansion) > 0);
 }
 
 TEST_CASE("huge, tiny and subnormal coordinates", "[predicates]") {
@@ -417,12 +423,17 @@ TEST_CASE("huge, tiny and subnormal coordinates", "[predicates]") {
   RequireClean(flat);
   RequireClean(huge_orient);
   RequireClean(huge_sphere);
-  CHECK(huge_orient.stage[1] == huge_orient.cases);
-  CHECK(huge_sphere.stage[1] == huge_sphere.cases);
+  CHECK(huge_orient.Count(PredicateStage::kDifferences) +
+            huge_orient.Count(PredicateStage::kExpansion) ==
+        huge_orient.cases);
+  CHECK(huge_sphere.Count(PredicateStage::kDifferences) +
+            huge_sphere.Count(PredicateStage::kExpansion) ==
+        huge_sphere.cases);
+  CHECK(huge_orient.Count(PredicateStage::kExpansion) > 0);
   const Vec big(1e200, 2e200, -3e200);
   const tetopt::PredicateOutcome o =
       tetopt::Orient3dStaged(big, Vec(1e200, 0, 0), Vec(0, 1e200, 0), Vec(0, 0, 1e200));
-  CHECK(o.stage == PredicateStage::kExpansion);
+  CHECK(o.stage == PredicateStage::kDifferences);  // every difference is exact
 }
 
 TEST_CASE("mixed magnitudes: 1e-200 offsets around 1", "[predicates]") {
@@ -445,8 +456,8 @@ TEST_CASE("mixed magnitudes: 1e-200 offsets around 1", "[predicates]") {
   RequireClean(orient);
   RequireClean(sphere_tally);
   RequireClean(flat);
-  CHECK(orient.stage[2] > 0);
-  CHECK(sphere_tally.stage[2] > 0);
+  CHECK(orient.Count(PredicateStage::kRational) > 0);
+  CHECK(sphere_tally.Count(PredicateStage::kRational) > 0);
   const Vec a(0, 0, 0), b(1, 0, 0), c(0, 1, 0);
   CHECK(tetopt::Orient3d(a, b, c, Vec(0.25, 0.25, 1e-200)) == 1);
   CHECK(tetopt::Orient3d(a, b, c, Vec(0.25, 0.25, -1e-300)) == -1);
@@ -527,8 +538,8 @@ TEST_CASE("exponent spans across the expansion windows", "[predicates]") {
   RequireClean(orient);
   RequireClean(sphere);
   CHECK(orient.zeros == 0);
-  CHECK(orient.stage[1] > 0);
-  CHECK(orient.stage[2] > 0);
+  CHECK(orient.Count(PredicateStage::kDifferences) + orient.Count(PredicateStage::kExpansion) > 0);
+  CHECK(orient.Count(PredicateStage::kRational) > 0);
 }
 
 TEST_CASE("filter guards against underflowing products", "[predicates]") {
@@ -583,5 +594,56 @@ TEST_CASE("sparse powers of two spread over the exponent window", "[predicates]"
   }
   RequireClean(sphere);
   RequireClean(orient);
-  CHECK(sphere.stage[1] > 0);
+  CHECK(sphere.Count(PredicateStage::kExpansion) > 0);
+}
+
+TEST_CASE("points on the faces and edges of a box, exact and nearly coplanar", "[predicates]") {
+  // The case of rand2, whose points were projected onto the unit box's faces
+  // and edges: coordinates exactly 0 or 1 next to random doubles. Four points
+  // on one face are exactly coplanar; a random fourth point off the face, or
+  // one nudged by an ulp, is nearly so. Some sets have only exact differences
+  // (shared coordinates, Sterbenz), the rest have rounded ones.
+  Rng rng(11);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::uniform_int_distribution<int> axis(0, 2), side(0, 1), kind(0, 3);
+  Tally orient, sphere, flat;
+  for (int i = 0; i < 20000; ++i) {
+    const int a = axis(rng);
+    const double plane = side(rng);
+    std::array<Vec, 5> p;
+    for (std::size_t j = 0; j < p.size(); ++j) {
+      Vec& v = p[j];
+      v = Vec(u(rng), u(rng), u(rng));
+      const int k = kind(rng);
+      switch (j == 0 && k == 2 ? 0 : k) {
+        case 0:  // on the face
+          v[a] = plane;
+          break;
+        case 1:  // on an edge of the face
+          v[a] = plane;
+          v[(a + 1) % 3] = side(rng);
+          break;
+        case 2:  // close to the first point: differences exact by Sterbenz
+          v = p[0] + Vec(u(rng), u(rng), u(rng)) * 0x1p-30;
+          v[a] = plane;
+          break;
+        default:  // a box corner
+          v = Vec(side(rng), side(rng), side(rng));
+          v[a] = plane;
+          break;
+      }
+    }
+    MaybePerturb(rng, &p);
+    CheckOrient3d({p[0], p[1], p[2], p[3]}, &orient);
+    CheckInSphere(p, &sphere);
+    CheckOrient2d({p[0], p[1], p[2]}, &flat);
+  }
+  RequireClean(orient);
+  RequireClean(sphere);
+  RequireClean(flat);
+  CHECK(orient.zeros > orient.cases / 4);
+  for (const Tally* t : {&orient, &sphere, &flat}) {
+    CHECK(t->Count(PredicateStage::kDifferences) > 0);
+    CHECK(t->Count(PredicateStage::kExpansion) > 0);
+  }
 }
