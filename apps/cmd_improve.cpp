@@ -17,6 +17,7 @@
 #include "mesh/atomic_file.h"
 #include "mesh/error.h"
 #include "mesh/mesh_io.h"
+#include "mesh/parallel_for.h"
 #include "mesh/quality_report.h"
 #include "mesh/smooth.h"
 #include "mesh/swap.h"
@@ -37,6 +38,7 @@ struct ImproveArgs {
   double min_pass_improvement = SmoothOptions{}.min_pass_improvement;
   double sharpness = SmoothCeresOptions{}.sharpness;
   std::string element;  ///< "tet", "hex" or empty (the file's type)
+  int threads = 0;  ///< smoothing threads; 0: hardware concurrency
 };
 
 /// A quality snapshot for the table: which stage it follows and the report.
@@ -50,6 +52,7 @@ struct ImproveState {
   TetMesh mesh;
   Json report;
   std::vector<QualityRow> rows;
+  int threads = 1;  ///< for the quality reports
 };
 
 Json QualityJson(const QualityReport& r) { return Json::parse(QualityReportJson(r)); }
@@ -86,7 +89,7 @@ void RunSwapStages(const std::vector<SwapCriterion>& criteria, const ImproveArgs
     const SwapStageSummary st = SwapFaces(s.mesh, o).stages.front();
     seconds += st.seconds;
     if (st.termination != SwapTermination::kConverged) termination = st.termination;
-    const QualityReport q = ComputeQualityReport(s.mesh);
+    const QualityReport q = ComputeQualityReport(s.mesh, s.threads);
     s.rows.push_back({std::string("swap ") + ToString(c), q});
     const auto count = [&st](FlipKind k) { return static_cast<long long>(st.Swaps(k)); };
     std::fprintf(stderr,
@@ -116,6 +119,9 @@ void RunSwapStages(const std::vector<SwapCriterion>& criteria, const ImproveArgs
   s.report["swap"] = std::move(swap);
 }
 
+// --threads, with 0 meaning one per core.
+int ThreadCount(const ImproveArgs& a) { return a.threads > 0 ? a.threads : DefaultThreadCount(); }
+
 // The smoothing options of the command line; throws on a bad spec or order.
 SmoothOptions ParseSmoothArgs(const ImproveArgs& a) {
   SmoothOptions o;
@@ -128,6 +134,9 @@ SmoothOptions ParseSmoothArgs(const ImproveArgs& a) {
   o.passes = a.passes;
   o.min_pass_improvement = a.min_pass_improvement;
   o.ceres.sharpness = a.sharpness;
+  // Always the coloured schedule, so that every thread count gives the same mesh.
+  if (a.threads < 0) throw Error("--threads must be >= 0");
+  o.threads = ThreadCount(a);
   return o;
 }
 
@@ -159,11 +168,11 @@ void RunImprove(const ImproveArgs& a) {
   const bool smooth = !a.smooth.empty();
   const SmoothOptions smooth_options = smooth ? ParseSmoothArgs(a) : SmoothOptions{};
   const BuildReport build = any.tet_report;
-  ImproveState s{std::move(any.tets), Json::object(), {}};
+  ImproveState s{std::move(any.tets), Json::object(), {}, ThreadCount(a)};
   if (build.flipped_all)
     std::fprintf(stderr, "tetopt: note: %s: every tet was negatively oriented; all were flipped\n",
                  a.input.c_str());
-  const QualityReport before = ComputeQualityReport(s.mesh);
+  const QualityReport before = ComputeQualityReport(s.mesh, s.threads);
   s.rows.push_back({"before", before});
   s.report["input"] = a.input;
   s.report["output"] = a.output;
@@ -173,7 +182,7 @@ void RunImprove(const ImproveArgs& a) {
   if (!swap_criteria.empty()) RunSwapStages(swap_criteria, a, s);
   if (smooth) RunSmoothStage(smooth_options, s);
 
-  const QualityReport after = ComputeQualityReport(s.mesh);
+  const QualityReport after = ComputeQualityReport(s.mesh, s.threads);
   s.report["after"] = QualityJson(after);
   WriteMesh(s.mesh, a.output);
   if (json_to_stdout) {
@@ -210,6 +219,9 @@ void RegisterImprove(CLI::App& app) {
   cmd->add_option("--sharpness", args->sharpness, "Soft-minimum sharpness p of ceres:<criterion>")
       ->capture_default_str();
   cmd->add_option("--element", args->element, kElementOptionHelp);
+  cmd->add_option("--threads", args->threads,
+                  "Threads of smoothing and the quality reports (0: one per core); vertices are "
+                  "coloured so that every thread count gives the same mesh");
   cmd->callback([args] { RunImprove(*args); });
 }
 

@@ -63,6 +63,8 @@ Json ReportJson(const Options& options, const Summary& s) {
   j["spec"] = ToString(options.spec);
   j["passes_requested"] = options.passes;
   j["order"] = ToString(options.order);
+  j["threads"] = options.threads;
+  j["colours"] = s.colours;
   if (std::isfinite(options.min_pass_improvement))
     j["min_pass_improvement"] = options.min_pass_improvement;
   j["termination"] = ToString(s.termination);

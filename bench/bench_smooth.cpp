@@ -12,7 +12,9 @@
 //   solver options (opt): --max-iterations N, --improvement-tolerance X,
 //   --active-tolerance X, --slopes analytic|forward_difference;
 //   (ceres): --sharpness P; visiting order: --order mesh|worst-first (the
-//   per-call timing always visits in mesh order).
+//   per-call timing always visits in mesh order); --threads N: the whole
+//   run on the coloured schedule with N threads (default 0: serial; the
+//   per-call timing is always serial).
 //   default meshes: rand1 rand2; default specs: lap smartlap:maxmin-sine
 //   opt:maxmin-sine ceres:maxmin-sine. `--table` runs every smoother the
 //   paper's Tables 3 and 4 list (quality columns only matter there).
@@ -118,6 +120,8 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "bench_smooth: bad --order '%s' (mesh, worst-first)\n", argv[i]);
         return 2;
       }
+    } else if (arg == "--threads" && has_value) {
+      base.threads = std::atoi(argv[++i]);
     } else if (arg == "--sharpness" && has_value) {
       base.ceres.sharpness = std::atof(argv[++i]);
     } else if (arg == "--slopes" && has_value) {

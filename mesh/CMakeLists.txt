@@ -23,3 +23,13 @@ configure_file(paper_reference_data.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/paper_ref
 target_sources(tetopt_mesh PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/paper_reference_data.cpp)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
   ${PROJECT_SOURCE_DIR}/docs/reference/paper-tables.csv ${PROJECT_SOURCE_DIR}/docs/reference/paper-timings.csv)
+# OpenMP runs the colours of parallel smoothing (mesh/parallel_for.cpp, the
+# only file with a pragma). GCC's libgomp comes with the compiler; without
+# OpenMP (e.g. clang without libomp) everything runs on one thread.
+find_package(OpenMP COMPONENTS CXX)
+if(OpenMP_CXX_FOUND)
+  target_link_libraries(tetopt_mesh PRIVATE OpenMP::OpenMP_CXX)
+  set(TETOPT_USE_OPENMP ON PARENT_SCOPE)
+else()
+  set(TETOPT_USE_OPENMP OFF PARENT_SCOPE)
+endif()

@@ -1,16 +1,29 @@
 #include "mesh/quality_report.h"
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "mesh/parallel_for.h"
 #include "mesh/predicates.h"
 
 namespace tetopt {
 namespace {
+
+// std::ldexp without the library call (which was 6 % of a whole `improve`
+// run): the product with an exact power of two is the same correctly
+// rounded value, subnormal and overflowing results included.
+inline double Ldexp(double x, int e) {
+  if (e >= -1022 && e <= 1023)
+    return x * std::bit_cast<double>(static_cast<std::uint64_t>(e + 1023) << 52);
+  return std::ldexp(x, e);
+}
 
 // v times the power of two (an exact scaling) that puts its largest
 // component in [0.5, 1); *exponent gets e with v = ldexp(result, e). A zero
@@ -20,7 +33,7 @@ Eigen::Vector3d Pow2Normalized(const Eigen::Vector3d& v, int* exponent = nullptr
   int e = 0;
   if (largest != 0.0 && std::isfinite(largest)) std::frexp(largest, &e);
   if (exponent) *exponent = e;
-  return {std::ldexp(v[0], -e), std::ldexp(v[1], -e), std::ldexp(v[2], -e)};
+  return {Ldexp(v[0], -e), Ldexp(v[1], -e), Ldexp(v[2], -e)};
 }
 
 // The edges p[i] - p[0] (i = 1, 2, 3), all scaled by one power of two so
@@ -34,12 +47,12 @@ int ScaledEdges(const std::array<Eigen::Vector3d, 4>& p, Eigen::Vector3d e[3]) {
   for (const Eigen::Vector3d& q : p) big = std::max(big, q.cwiseAbs().maxCoeff());
   if (big > 0x1p1000) std::frexp(big, &shift);
   for (int i = 0; i < 3; ++i)
-    for (int k = 0; k < 3; ++k) e[i][k] = std::ldexp(p[i + 1][k], -shift) - std::ldexp(p[0][k], -shift);
+    for (int k = 0; k < 3; ++k) e[i][k] = Ldexp(p[i + 1][k], -shift) - Ldexp(p[0][k], -shift);
   const Eigen::Vector3d largest(e[0].cwiseAbs().maxCoeff(), e[1].cwiseAbs().maxCoeff(), e[2].cwiseAbs().maxCoeff());
   int exponent = 0;
   Pow2Normalized(largest, &exponent);
   for (int i = 0; i < 3; ++i)
-    for (int k = 0; k < 3; ++k) e[i][k] = std::ldexp(e[i][k], -exponent);
+    for (int k = 0; k < 3; ++k) e[i][k] = Ldexp(e[i][k], -exponent);
   return shift + exponent;
 }
 
@@ -54,7 +67,7 @@ double SignedVolume(const std::array<Eigen::Vector3d, 4>& p) {
     edge = Pow2Normalized(edge, &own);
     exponent += own;
   }
-  return std::ldexp(e[0].cross(e[1]).dot(e[2]) / 6.0, exponent);
+  return Ldexp(e[0].cross(e[1]).dot(e[2]) / 6.0, exponent);
 }
 
 // The six dihedral angles of tet p, in degrees, edge by edge (kEdgeCorners):
@@ -82,16 +95,21 @@ void DihedralAnglesDegrees(const std::array<Eigen::Vector3d, 4>& p, double out[6
 
 }  // namespace
 
-QualityReport ComputeQualityReport(const TetMesh& mesh) {
-  QualityReport r;
-  r.vertices = mesh.NumVertices();
-  r.tets = mesh.NumTets();
-  r.boundary_faces = mesh.NumBoundaryFaces();
-  r.min_dihedral = std::numeric_limits<double>::infinity();
-  r.max_dihedral = -std::numeric_limits<double>::infinity();
+namespace {
+
+/// The sums of one chunk of tets; chunks are reduced in order, so the
+/// floating-point volume sum does not depend on the thread count.
+struct PartialReport {
+  Index inverted = 0;
+  double min_dihedral = std::numeric_limits<double>::infinity();
+  double max_dihedral = -std::numeric_limits<double>::infinity();
   std::int64_t below[3] = {0, 0, 0}, above[3] = {0, 0, 0};
   double volume = 0.0;
-  for (Index t = 0; t < mesh.NumTetSlots(); ++t) {
+  std::array<std::int64_t, 180> histogram{};
+};
+
+void AddTets(const TetMesh& mesh, Index begin, Index end, PartialReport& r) {
+  for (Index t = begin; t < end; ++t) {
     if (!mesh.IsLive(t)) continue;
     const auto p = mesh.TetPoints(t);
     const int orientation = Orient3d(p[0], p[1], p[2], p[3]);
@@ -99,23 +117,59 @@ QualityReport ComputeQualityReport(const TetMesh& mesh) {
     // Rounding must not give a volume the sign the exact test denies: at
     // 1e200 it would be -inf against +inf elsewhere, and the sum NaN.
     const double v = SignedVolume(p);
-    volume += (orientation > 0 && v > 0) || (orientation < 0 && v < 0) ? v : 0.0;
+    r.volume += (orientation > 0 && v > 0) || (orientation < 0 && v < 0) ? v : 0.0;
     double a[6];
     DihedralAnglesDegrees(p, a);
     for (double x : a) {
       r.min_dihedral = std::min(r.min_dihedral, x);
       r.max_dihedral = std::max(r.max_dihedral, x);
-      below[0] += x < 6.0;
-      below[1] += x < 12.0;
-      below[2] += x < 18.0;
-      above[0] += x > 162.0;
-      above[1] += x > 168.0;
-      above[2] += x > 174.0;
+      r.below[0] += x < 6.0;
+      r.below[1] += x < 12.0;
+      r.below[2] += x < 18.0;
+      r.above[0] += x > 162.0;
+      r.above[1] += x > 168.0;
+      r.above[2] += x > 174.0;
       const int bin = std::clamp(static_cast<int>(std::floor(x)), 0, 179);
       ++r.histogram[bin];
     }
   }
-  r.volume = volume;
+}
+
+/// Tets per chunk: a fixed size, so that the result is the same for every
+/// thread count.
+constexpr Index kReportChunk = 8192;
+
+}  // namespace
+
+QualityReport ComputeQualityReport(const TetMesh& mesh, int threads) {
+  QualityReport r;
+  r.vertices = mesh.NumVertices();
+  r.tets = mesh.NumTets();
+  r.boundary_faces = mesh.NumBoundaryFaces();
+  const Index slots = mesh.NumTetSlots();
+  std::vector<PartialReport> parts((slots + kReportChunk - 1) / kReportChunk);
+  ParallelFor(slots, threads, kReportChunk, [&](std::int64_t begin, std::int64_t end, int) {
+    AddTets(mesh, static_cast<Index>(begin), static_cast<Index>(end), parts[begin / kReportChunk]);
+  });
+  PartialReport sum;
+  for (const PartialReport& p : parts) {
+    sum.inverted += p.inverted;
+    sum.min_dihedral = std::min(sum.min_dihedral, p.min_dihedral);
+    sum.max_dihedral = std::max(sum.max_dihedral, p.max_dihedral);
+    for (int k = 0; k < 3; ++k) {
+      sum.below[k] += p.below[k];
+      sum.above[k] += p.above[k];
+    }
+    sum.volume += p.volume;
+    for (int k = 0; k < 180; ++k) sum.histogram[k] += p.histogram[k];
+  }
+  r.inverted = sum.inverted;
+  r.min_dihedral = sum.min_dihedral;
+  r.max_dihedral = sum.max_dihedral;
+  r.histogram = sum.histogram;
+  r.volume = sum.volume;
+  const std::int64_t* below = sum.below;
+  const std::int64_t* above = sum.above;
   const double total = 6.0 * static_cast<double>(r.tets);
   if (r.tets == 0) {
     r.min_dihedral = r.max_dihedral = 0.0;

@@ -29,8 +29,9 @@ struct QualityReport {
   std::array<std::int64_t, 180> histogram{};
 };
 
-/// Computes the report over the live tets of mesh.
-QualityReport ComputeQualityReport(const TetMesh& mesh);
+/// Computes the report over the live tets of mesh, on up to `threads`
+/// threads (mesh/parallel_for.h); the result does not depend on the count.
+QualityReport ComputeQualityReport(const TetMesh& mesh, int threads = 1);
 
 /// The report as one JSON object with the keys vertices, tets, inverted,
 /// min_dihedral, max_dihedral, pct_below_6, pct_below_12, pct_below_18,

@@ -7,6 +7,8 @@
 #include <string>
 
 #include "mesh/error.h"
+#include "mesh/parallel_for.h"
+#include "mesh/smooth_schedule.h"
 #include "quality/criterion.h"
 
 namespace tetopt {
@@ -39,23 +41,30 @@ double SecondsSince(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
+/// The whole-mesh report of the element type (the tet one on threads).
+QualityReport Report(const TetMesh& mesh, int threads) { return ComputeQualityReport(mesh, threads); }
+HexQualityReport Report(const HexMesh& mesh, int) { return ComputeQualityReport(mesh); }
+
 /// The criterion's quality of every live cell with at least one interior
 /// vertex into cell_quality (+infinity for the others and for dead slots);
-/// returns the minimum over those movable cells.
+/// returns the minimum over those movable cells. Up to `threads` threads.
 template <typename E>
 double MovableMinimum(const typename E::Mesh& mesh, const SmoothTopology& topology,
-                      typename E::Criterion criterion, std::vector<double>& cell_quality) {
+                      typename E::Criterion criterion, std::vector<double>& cell_quality, int threads) {
   constexpr double kNone = std::numeric_limits<double>::infinity();
   cell_quality.assign(E::NumCellSlots(mesh), kNone);
+  ParallelFor(E::NumCellSlots(mesh), threads, 8192, [&](std::int64_t begin, std::int64_t end, int) {
+    for (Index t = static_cast<Index>(begin); t < end; ++t) {
+      if (!E::IsLive(mesh, t)) continue;
+      const std::span<const Index> cell = E::CellVertices(mesh, t);
+      if (std::all_of(cell.begin(), cell.end(), [&](Index v) { return topology.boundary[v] != 0; }))
+        continue;
+      cell_quality[t] = E::CellQuality(mesh, t, criterion);
+    }
+  });
+  // std::min never takes a NaN from its second argument: the result is +inf or a number.
   double minimum = kNone;
-  for (Index t = 0; t < E::NumCellSlots(mesh); ++t) {
-    if (!E::IsLive(mesh, t)) continue;
-    const std::span<const Index> cell = E::CellVertices(mesh, t);
-    if (std::all_of(cell.begin(), cell.end(), [&](Index v) { return topology.boundary[v] != 0; }))
-      continue;
-    cell_quality[t] = E::CellQuality(mesh, t, criterion);
-    minimum = std::min(minimum, cell_quality[t]);
-  }
+  for (const double q : cell_quality) minimum = std::min(minimum, q);
   return minimum;
 }
 
@@ -90,10 +99,13 @@ BasicSmoothSummary<E> SmoothCells(typename E::Mesh& mesh, const BasicSmoothOptio
   if (options.passes < 0)
     throw Error("smoothing: the number of passes must be >= 0, got " +
                 std::to_string(options.passes));
+  if (options.threads < 0)
+    throw Error("smoothing: the number of threads must be >= 0, got " +
+                std::to_string(options.threads));
   const Clock::time_point start = Clock::now();
   BasicSmoothSummary<E> summary;
   summary.spec = options.spec;
-  summary.before = ComputeQualityReport(mesh);
+  summary.before = Report(mesh, options.threads);
 
   const SmoothTopology topology = SmoothTopology::Build(mesh);
   summary.fixed_floor = E::ComputeFloor(mesh, topology.boundary);
@@ -105,7 +117,7 @@ BasicSmoothSummary<E> SmoothCells(typename E::Mesh& mesh, const BasicSmoothOptio
   std::vector<double> cell_quality;
   std::vector<double> key;
   summary.criterion_minimum_before =
-      MovableMinimum<E>(mesh, topology, options.spec.criterion, cell_quality);
+      MovableMinimum<E>(mesh, topology, options.spec.criterion, cell_quality, options.threads);
   summary.criterion_minimum_after = summary.criterion_minimum_before;
   summary.after = summary.before;
   if (order.empty()) {
@@ -114,24 +126,25 @@ BasicSmoothSummary<E> SmoothCells(typename E::Mesh& mesh, const BasicSmoothOptio
     return summary;
   }
 
-  const std::unique_ptr<BasicVertexSmoother<E>> smoother = MakeVertexSmoother(options, mesh, topology);
+  BasicSmoothSchedule<E> schedule(options, mesh, topology);
   double previous_minimum = summary.criterion_minimum_before;
   summary.termination = SmoothTermination::kPassesDone;
   for (int pass = 1; pass <= options.passes; ++pass) {
     // Mesh order is increasing index, which `order` holds until a ranking.
     if (options.order == SmoothOrder::kWorstFirst) RankWorstFirst(topology, cell_quality, order, key);
-    const SmoothCounters earlier = smoother->counters();
+    const SmoothCounters earlier = schedule.counters();
     const Clock::time_point pass_start = Clock::now();
-    for (const Index v : order) smoother->Move(v);
+    schedule.Pass(order, options.order == SmoothOrder::kWorstFirst);
     BasicSmoothPassStats<E> stats;
     stats.seconds = SecondsSince(pass_start);
     stats.pass = pass;
-    stats.counters = Difference(smoother->counters(), earlier);
+    stats.counters = Difference(schedule.counters(), earlier);
     stats.calls = stats.counters.Calls();
     stats.accepted = stats.counters.Accepted();
     stats.us_per_call = stats.calls > 0 ? 1e6 * stats.seconds / static_cast<double>(stats.calls) : 0.0;
-    stats.criterion_minimum = MovableMinimum<E>(mesh, topology, options.spec.criterion, cell_quality);
-    stats.quality = ComputeQualityReport(mesh);
+    stats.criterion_minimum =
+        MovableMinimum<E>(mesh, topology, options.spec.criterion, cell_quality, options.threads);
+    stats.quality = Report(mesh, options.threads);
     summary.passes.push_back(stats);
     if (on_pass) on_pass(stats);
     const double gain = stats.criterion_minimum - previous_minimum;
@@ -141,7 +154,8 @@ BasicSmoothSummary<E> SmoothCells(typename E::Mesh& mesh, const BasicSmoothOptio
       break;
     }
   }
-  summary.counters = smoother->counters();
+  summary.counters = schedule.counters();
+  summary.colours = schedule.colours();
   summary.criterion_minimum_after = previous_minimum;
   summary.after = summary.passes.empty() ? summary.before : summary.passes.back().quality;
   summary.seconds = SecondsSince(start);

@@ -58,6 +58,7 @@ struct BasicSmoothSummary {
   SmoothTermination termination = SmoothTermination::kPassesDone;
   BasicSmoothSpec<typename E::Criterion> spec;
   Index interior_vertices = 0;    ///< vertices a pass visits
+  int colours = 0;                ///< colours of the coloured schedule's last pass (0: serial schedule)
   std::vector<BasicSmoothPassStats<E>> passes;
   SmoothCounters counters;        ///< over all passes
   typename E::Report before;
@@ -79,7 +80,7 @@ using SmoothPassCallback = std::function<void(const SmoothPassStats&)>;
 using HexSmoothPassCallback = std::function<void(const HexSmoothPassStats&)>;
 
 /// Smooths the interior vertices of mesh in place. Throws tetopt::Error if
-/// options.passes is negative.
+/// options.passes or options.threads is negative.
 SmoothSummary SmoothMesh(TetMesh& mesh, const SmoothOptions& options,
                          const SmoothPassCallback& on_pass = {});
 /// The same for a hex mesh (lap, smartlap / opt / ceres:maxmin-scaled-jacobian).

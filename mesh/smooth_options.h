@@ -67,6 +67,8 @@ struct BasicSmoothOptions {
   double min_pass_improvement = -std::numeric_limits<double>::infinity();
   /// Visiting order of the interior vertices within a pass.
   SmoothOrder order = SmoothOrder::kMeshOrder;
+  /// 0: serial schedule in `order`; N >= 1: coloured schedule on N threads, same result for every N (mesh/smooth_schedule.h).
+  int threads = 0;
   /// Flatness margin of every move: a candidate must leave each incident
   /// tet with 6 x volume > flat_tolerance x L^3 (L: its longest edge); for
   /// hexes, each moving corner's tet (the corner and its three neighbours).

@@ -10,7 +10,7 @@ $SUDO apt-get install -y --no-install-recommends \
   build-essential cmake ninja-build pkg-config \
   libeigen3-dev libceres-dev libboost-dev \
   catch2 libbenchmark-dev libcli11-dev nlohmann-json3-dev \
-  chromium
+  time chromium
 # Only for scripts/results.sh (docs/RESULTS.md): Gmsh meshes the application
 # stand-ins of data/geo. CI does not need it.
 if [ "${TETOPT_SETUP_RESULTS:-0}" = 1 ]; then

@@ -17,3 +17,7 @@ set_tests_properties(study:html_renders_in_chromium PROPERTIES SKIP_RETURN_CODE 
 tetopt_add_test(test_cli_hex SOURCES test_cli_hex.cpp LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(test_cli_hex PRIVATE TETOPT_EXE="$<TARGET_FILE:tetopt>")
 add_dependencies(test_cli_hex tetopt)
+# Peak memory per tet of the whole pipeline (issue 8); needs /usr/bin/time (package time).
+add_test(NAME cli:memory_per_tet
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/memory_check.sh $<TARGET_FILE:tetopt>
+                 ${CMAKE_CURRENT_BINARY_DIR}/memory_check)

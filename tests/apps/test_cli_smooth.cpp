@@ -116,7 +116,8 @@ TEST_CASE("improve --smooth rejects bad specs with a one-line error") {
   REQUIRE(Tetopt("generate rand1 --points 200 -o " + mesh).status == 0);
   for (const char* bad : {"--smooth opt", "--smooth lap:maxmin-angle", "--smooth opt:bogus",
                           "--smooth opt:maxmin-sine --order sideways",
-                          "--smooth opt:maxmin-sine --passes -1"}) {
+                          "--smooth opt:maxmin-sine --passes -1",
+                          "--smooth opt:maxmin-sine --threads -1"}) {
     const fs::path out = dir / "never.mesh";
     const Run r = Tetopt("improve " + mesh + " -o " + out.string() + " " + bad);
     INFO(bad << ": " << r.err);
@@ -124,5 +125,33 @@ TEST_CASE("improve --smooth rejects bad specs with a one-line error") {
     CHECK(r.out.empty());
     CHECK(CountLines(r.err, "") == 1);
     CHECK_FALSE(fs::exists(out));
+  }
+}
+
+TEST_CASE("improve --threads 1, 2 and 3 write byte-identical meshes") {
+  const fs::path dir = Scratch();
+  const std::string mesh = (dir / "t.mesh").string();
+  REQUIRE(Tetopt("generate rand2 --points 1500 -o " + mesh).status == 0);
+  for (const char* smooth : {"opt:maxmin-sine --order worst-first", "smartlap:maxmin-angle"}) {
+    INFO(smooth);
+    std::string first;
+    for (const char* threads : {"1", "2", "3"}) {
+      const fs::path out = dir / (std::string("t") + threads + ".mesh");
+      const Run r = Tetopt("improve " + mesh + " -o " + out.string() +
+                           " --swap insphere,minmax --passes 3 --smooth " + smooth + " --threads " +
+                           threads + " --json -");
+      REQUIRE(r.status == 0);
+      const Json s = Json::parse(r.out)["smooth"];
+      CHECK(s["threads"] == std::stoi(threads));
+      CHECK(s["colours"].get<int>() > 1);
+      const std::string written = Slurp(out);
+      REQUIRE(!written.empty());
+      if (first.empty()) {
+        first = written;
+        CHECK(written != Slurp(mesh));
+      } else {
+        CHECK(written == first);
+      }
+    }
   }
 }

@@ -15,3 +15,4 @@ tetopt_add_test(test_smooth_alloc SOURCES test_smooth_alloc.cpp LIBS tetopt_mesh
 tetopt_add_test(test_properties SOURCES test_properties.cpp LIBS tetopt_mesh)
 tetopt_add_test(test_study SOURCES test_study.cpp LIBS tetopt_mesh)
 tetopt_add_test(test_hex SOURCES test_hex.cpp LIBS tetopt_mesh)
+tetopt_add_test(test_parallel_smooth SOURCES test_parallel_smooth.cpp LIBS tetopt_mesh)

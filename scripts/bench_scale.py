@@ -1,0 +1,96 @@
+#!/usr/bin/env python3
+"""Whole-pipeline scaling figures of docs/PERFORMANCE.md (issue 8).
+
+Runs `tetopt improve MESH --swap insphere,minmax --smooth opt:maxmin-sine
+--passes 6 --threads T --json REPORT` under /usr/bin/time for each mesh and
+thread count, RUNS times, and prints Markdown tables: the median wall time
+per thread count and the speed-up, swaps per second and smoothing
+microseconds per call from the JSON report, the maximum resident set size in
+bytes per input tet, and the load average before each mesh (the machine is
+shared; a load above 2 - threads disturbs the 2-thread figures). Runs with
+OMP_WAIT_POLICY=passive unless the environment sets it.
+
+Usage: scripts/bench_scale.py [--tetopt build/apps/tetopt] [--runs 5]
+           [--threads 1,2] [--meshes rand1,rand2,100k,1M] [--curve]
+  --curve: the per-tet time curve instead (10k, 30k, 100k, 300k, 1M tets).
+Meshes: rand1 and rand2 are the paper's (seed 1); NNNk are `tetopt generate
+uniform` meshes with about NNN thousand tets (6 tets per point)."""
+import argparse, json, os, statistics, subprocess, sys, tempfile
+
+# libgomp's threads spin at every barrier by default; on a shared machine a
+# preempted thread then costs its partner a whole time slice. Passive
+# waiting costs about 10 µs per colour on an idle machine.
+ENV = dict(os.environ, OMP_WAIT_POLICY=os.environ.get("OMP_WAIT_POLICY", "passive"))
+POINTS = {"10k": 1700, "30k": 5000, "100k": 17000, "300k": 50000, "1M": 167000}
+
+
+def generate(tetopt, name, path):
+    if name in ("rand1", "rand2"):
+        cmd = [tetopt, "generate", name, "-o", path]
+    else:
+        cmd = [tetopt, "generate", "uniform", "--points", str(POINTS[name]), "-o", path]
+    subprocess.run(cmd, check=True, capture_output=True)
+
+
+def run(tetopt, mesh, threads, d):
+    report, timing = os.path.join(d, "report.json"), os.path.join(d, "time.txt")
+    cmd = ["/usr/bin/time", "-f", "%e %M", "-o", timing, tetopt, "improve", mesh, "-o",
+           os.path.join(d, "out.mesh"), "--swap", "insphere,minmax", "--smooth", "opt:maxmin-sine",
+           "--passes", "6", "--threads", str(threads), "--json", report]
+    subprocess.run(cmd, check=True, capture_output=True, env=ENV)
+    wall, rss_kb = open(timing).read().split()[-2:]
+    rep = json.load(open(report))
+    swaps = sum(st["total_swaps"] for st in rep["swap"]["stages"])
+    sm = rep["smooth"]
+    calls = sum(p["calls"] for p in sm["passes"])
+    move_s = sum(p["seconds"] for p in sm["passes"])
+    return {"wall": float(wall), "rss": int(rss_kb) * 1024, "tets": rep["before"]["tets"],
+            "swap_s": rep["swap"]["seconds"], "swaps": swaps, "smooth_s": sm["seconds"],
+            "us_per_call": 1e6 * move_s / calls, "colours": sm["colours"]}
+
+
+def median(runs, key):
+    return statistics.median(r[key] for r in runs)
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--tetopt", default="build/apps/tetopt")
+    ap.add_argument("--runs", type=int, default=5)
+    ap.add_argument("--threads", default="1,2")
+    ap.add_argument("--meshes", default="rand1,rand2,100k,1M")
+    ap.add_argument("--curve", action="store_true")
+    a = ap.parse_args()
+    threads = [int(t) for t in a.threads.split(",")]
+    meshes = list(POINTS) if a.curve else a.meshes.split(",")
+    with tempfile.TemporaryDirectory() as d:
+        if a.curve:
+            print("| mesh | tets | threads | median s | µs per tet | swap s | smooth s | MB max RSS | bytes/tet | load |")
+            print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
+        else:
+            print("| mesh | tets | threads | median s | speed-up | swaps/s | smoothing µs/call | swap s | smooth s | colours | bytes/tet (max RSS) | load |")
+            print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
+        for name in meshes:
+            path = os.path.join(d, name + ".mesh")
+            generate(a.tetopt, name, path)
+            base = None
+            for t in threads:
+                load = os.getloadavg()[0]
+                runs = [run(a.tetopt, path, t, d) for _ in range(a.runs)]
+                wall = median(runs, "wall")
+                base = base or wall
+                r0 = runs[0]
+                if a.curve:
+                    print(f"| {name} | {r0['tets']} | {t} | {wall:.3f} | {1e6 * wall / r0['tets']:.1f} | "
+                          f"{median(runs, 'swap_s'):.3f} | {median(runs, 'smooth_s'):.3f} | "
+                          f"{max(r['rss'] for r in runs) / 1e6:.1f} | {max(r['rss'] for r in runs) / r0['tets']:.0f} | {load:.2f} |")
+                else:
+                    print(f"| {name} | {r0['tets']} | {t} | {wall:.3f} | {base / wall:.2f} | "
+                          f"{r0['swaps'] / median(runs, 'swap_s'):.3g} | {median(runs, 'us_per_call'):.1f} | "
+                          f"{median(runs, 'swap_s'):.3f} | {median(runs, 'smooth_s'):.3f} | {r0['colours']} | "
+                          f"{max(r['rss'] for r in runs) / r0['tets']:.0f} | {load:.2f} |")
+                sys.stdout.flush()
+
+
+if __name__ == "__main__":
+    main()
