@@ -10,6 +10,7 @@
 #include "mesh/error.h"
 #include "mesh/mesh_io.h"
 #include "mesh/paper_reference.h"
+#include "mesh/parallel_for.h"
 #include "mesh/study.h"
 #include "mesh/study_report.h"
 
@@ -25,6 +26,7 @@ struct StudyArgs {
   std::string reference;  ///< directory with the paper's CSVs; empty: the compiled-in copy
   bool no_reference = false;
   bool linear = false;
+  int threads = 0;        ///< smoothing threads; 0: one per core (as tetopt improve)
   std::string command;    ///< the command line, for the report
 };
 
@@ -36,6 +38,10 @@ void RunStudyCommand(const StudyArgs& a) {
   if (a.passes < 0 || a.timing_passes < 0) throw Error("--passes and --timing-passes must be >= 0");
   options.passes = a.passes;
   options.timing_passes = a.timing_passes;
+  if (a.threads < 0) throw Error("--threads must be >= 0");
+  // The coloured schedule, as in tetopt improve, so that every row equals
+  // what improve writes for the same pipeline (whatever the thread count).
+  options.smooth.threads = a.threads > 0 ? a.threads : DefaultThreadCount();
 
   PaperReference reference;
   StudyReportOptions report;
@@ -83,6 +89,7 @@ void RegisterStudy(CLI::App& app) {
   cmd->add_option("--experiments", args->experiments,
                   "Comma-separated subset of swap, smooth, pipeline, passes, timing, application")
       ->capture_default_str();
+  cmd->add_option("--threads", args->threads, "Smoothing threads (0: one per core); every count gives the same figures");
   cmd->add_option("--passes", args->passes, "Smoothing passes of every run")->capture_default_str();
   cmd->add_option("--timing-passes", args->timing_passes, "Smoothing passes of the timing runs (Table 10)")
       ->capture_default_str();
