@@ -1,7 +1,13 @@
 // tetopt improve: runs the improvement stages in order (face swapping by the
 // given criteria; smoothing comes after swapping) and reports the quality
 // before, after each stage, and after all of them.
+//
+// --time-limit, --max-memory and SIGINT stop the stages at their next safe
+// point (between two swaps or two vertex moves, mesh/run_limits.h), where
+// the mesh is valid. A time or memory limit still writes that mesh (exit
+// 0); an interrupt writes it only with --on-interrupt save and exits 130.
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <limits>
 #include <string>
@@ -13,12 +19,14 @@
 #include "apps/commands.h"
 #include "apps/element_option.h"
 #include "apps/improve_hex.h"
+#include "apps/interrupt.h"
 #include "apps/smooth_report.h"
 #include "mesh/atomic_file.h"
 #include "mesh/error.h"
 #include "mesh/mesh_io.h"
 #include "mesh/parallel_for.h"
 #include "mesh/quality_report.h"
+#include "mesh/run_limits.h"
 #include "mesh/smooth.h"
 #include "mesh/swap.h"
 
@@ -39,6 +47,9 @@ struct ImproveArgs {
   double sharpness = SmoothCeresOptions{}.sharpness;
   std::string element;  ///< "tet", "hex" or empty (the file's type)
   int threads = 0;  ///< smoothing threads; 0: hardware concurrency
+  double time_limit = std::numeric_limits<double>::infinity();  ///< seconds
+  double max_memory = std::numeric_limits<double>::infinity();  ///< MiB of resident memory
+  std::string on_interrupt = "discard";                         ///< "save" or "discard"
 };
 
 /// A quality snapshot for the table: which stage it follows and the report.
@@ -47,12 +58,14 @@ struct QualityRow {
   QualityReport report;
 };
 
-/// What the stages share: the mesh, the JSON report and the table rows.
+/// What the stages share: the mesh, the JSON report, the table rows and
+/// the stop condition they poll.
 struct ImproveState {
   TetMesh mesh;
   Json report;
   std::vector<QualityRow> rows;
   int threads = 1;  ///< for the quality reports
+  StopCheck* stop = nullptr;
 };
 
 Json QualityJson(const QualityReport& r) { return Json::parse(QualityReportJson(r)); }
@@ -78,6 +91,7 @@ std::vector<SwapCriterion> ParseSwapSpec(const std::string& spec) {
 void RunSwapStages(const std::vector<SwapCriterion>& criteria, const ImproveArgs& a, ImproveState& s) {
   SwapOptions o;
   o.freeze_boundary = a.freeze_boundary;
+  o.stop = s.stop;
   Json swap;
   swap["sequence"] = Json::array();
   swap["freeze_boundary"] = a.freeze_boundary;
@@ -141,7 +155,8 @@ SmoothOptions ParseSmoothArgs(const ImproveArgs& a) {
 }
 
 // Smoothing after swapping: progress on stderr, a line per pass.
-void RunSmoothStage(const SmoothOptions& o, ImproveState& s) {
+void RunSmoothStage(SmoothOptions o, ImproveState& s) {
+  o.stop = s.stop;
   const SmoothSummary summary = SmoothMesh(s.mesh, o, [&o](const SmoothPassStats& p) {
     std::fprintf(stderr, "%s\n", SmoothPassLine(o.spec, o.passes, p).c_str());
   });
@@ -159,7 +174,68 @@ void RunImproveHexes(HexMesh mesh, const ImproveArgs& a) {
                                   a.min_pass_improvement, a.sharpness});
 }
 
+// The limits of the command line; throws on a bad value.
+RunLimits ParseLimits(const ImproveArgs& a, ScopedInterruptFlag& interrupt) {
+  if (std::isnan(a.time_limit) || a.time_limit < 0) throw Error("--time-limit must be >= 0 seconds");
+  if (std::isnan(a.max_memory) || a.max_memory <= 0) throw Error("--max-memory must be > 0 MB");
+  if (a.on_interrupt != "save" && a.on_interrupt != "discard")
+    throw Error("unknown value '" + a.on_interrupt + "' in --on-interrupt (save, discard)");
+  RunLimits limits;
+  limits.time_limit_seconds = a.time_limit;
+  limits.max_memory_mb = a.max_memory;
+  limits.interrupted = [&interrupt] { return interrupt.Interrupted(); };
+  return limits;
+}
+
+// The "limits" item of the JSON report: the limits, what stopped the run
+// ("completed" if nothing did) and when.
+Json LimitsJson(const ImproveArgs& a, StopReason reason, const StopCheck& stop) {
+  const auto finite_or_null = [](double x) { return std::isfinite(x) ? Json(x) : Json(nullptr); };
+  Json j;
+  j["time_limit_seconds"] = finite_or_null(a.time_limit);
+  j["max_memory_mb"] = finite_or_null(a.max_memory);
+  j["on_interrupt"] = a.on_interrupt;
+  j["termination"] = reason == StopReason::kNone ? "completed" : ToString(reason);
+  j["elapsed_seconds"] = stop.ElapsedSeconds();
+  if (stop.peak_resident_bytes() > 0)
+    j["peak_resident_mb"] = static_cast<double>(stop.peak_resident_bytes()) / 1048576.0;
+  return j;
+}
+
+// The one-line note on stderr of a stopped run.
+void PrintStopped(const ImproveArgs& a, StopReason reason, const StopCheck& stop) {
+  const double t = stop.ElapsedSeconds();
+  switch (reason) {
+    case StopReason::kNone: return;
+    case StopReason::kTimeLimit:
+      std::fprintf(stderr,
+                   "tetopt: stopped: time limit of %g s reached after %.3f s; "
+                   "writing the mesh improved so far to %s\n",
+                   a.time_limit, t, a.output.c_str());
+      return;
+    case StopReason::kMemoryLimit:
+      std::fprintf(stderr,
+                   "tetopt: stopped: resident memory %.1f MB over the limit of %g MB after %.3f s; "
+                   "writing the mesh improved so far to %s\n",
+                   static_cast<double>(stop.peak_resident_bytes()) / 1048576.0, a.max_memory, t,
+                   a.output.c_str());
+      return;
+    case StopReason::kInterrupted:
+      if (a.on_interrupt == "save")
+        std::fprintf(stderr, "tetopt: interrupted after %.3f s; wrote the mesh improved so far to %s\n", t,
+                     a.output.c_str());
+      else
+        std::fprintf(stderr,
+                     "tetopt: interrupted after %.3f s; wrote nothing "
+                     "(--on-interrupt save keeps the mesh improved so far)\n",
+                     t);
+      return;
+  }
+}
+
 void RunImprove(const ImproveArgs& a) {
+  ScopedInterruptFlag interrupt;
+  StopCheck stop(ParseLimits(a, interrupt));
   AnyMesh any = ReadAnyMesh(a.input, ParseElementOption(a.element));
   if (any.kind == ElementKind::kHex) return RunImproveHexes(std::move(any.hexes), a);
   const bool json_to_stdout = a.json == "-";
@@ -168,7 +244,7 @@ void RunImprove(const ImproveArgs& a) {
   const bool smooth = !a.smooth.empty();
   const SmoothOptions smooth_options = smooth ? ParseSmoothArgs(a) : SmoothOptions{};
   const BuildReport build = any.tet_report;
-  ImproveState s{std::move(any.tets), Json::object(), {}, ThreadCount(a)};
+  ImproveState s{std::move(any.tets), Json::object(), {}, ThreadCount(a), &stop};
   if (build.flipped_all)
     std::fprintf(stderr, "tetopt: note: %s: every tet was negatively oriented; all were flipped\n",
                  a.input.c_str());
@@ -179,20 +255,31 @@ void RunImprove(const ImproveArgs& a) {
   s.report["before"] = QualityJson(before);
 
   // The stages, in order: swapping first, smoothing after it.
+  // Once stopped, a stage still runs but stops at its first safe point,
+  // so the report lists every stage with its termination.
   if (!swap_criteria.empty()) RunSwapStages(swap_criteria, a, s);
   if (smooth) RunSmoothStage(smooth_options, s);
+  // A Ctrl-C after the last safe point still counts: the user asked to stop.
+  StopReason reason = stop.reason();
+  if (reason == StopReason::kNone && interrupt.Interrupted()) reason = StopReason::kInterrupted;
 
   const QualityReport after = ComputeQualityReport(s.mesh, s.threads);
   s.report["after"] = QualityJson(after);
-  WriteMesh(s.mesh, a.output);
-  if (json_to_stdout) {
-    std::printf("%s\n", s.report.dump(2).c_str());
-    return;
+  s.report["limits"] = LimitsJson(a, reason, stop);
+  const bool write = reason != StopReason::kInterrupted || a.on_interrupt == "save";
+  if (write) WriteMesh(s.mesh, a.output);
+  PrintStopped(a, reason, stop);
+  if (write) {
+    if (json_to_stdout) {
+      std::printf("%s\n", s.report.dump(2).c_str());
+    } else {
+      if (!a.json.empty()) WriteFileAtomically(a.json, s.report.dump(2) + "\n");
+      std::printf("%s\n", QualityTableHeader().c_str());
+      for (const QualityRow& row : s.rows) std::printf("%s\n", QualityTableRow(row.label, row.report).c_str());
+      std::printf("%s\n", QualityTableRow("after", after).c_str());
+    }
   }
-  if (!a.json.empty()) WriteFileAtomically(a.json, s.report.dump(2) + "\n");
-  std::printf("%s\n", QualityTableHeader().c_str());
-  for (const QualityRow& row : s.rows) std::printf("%s\n", QualityTableRow(row.label, row.report).c_str());
-  std::printf("%s\n", QualityTableRow("after", after).c_str());
+  if (reason == StopReason::kInterrupted) throw ExitStatus{130};
 }
 
 }  // namespace
@@ -222,6 +309,16 @@ void RegisterImprove(CLI::App& app) {
   cmd->add_option("--threads", args->threads,
                   "Threads of smoothing and the quality reports (0: one per core); vertices are "
                   "coloured so that every thread count gives the same mesh");
+  cmd->add_option("--time-limit", args->time_limit,
+                  "Stop swapping and smoothing after this many seconds of wall time (counted from the "
+                  "start, reading included) at the next safe point, and write the mesh improved so far");
+  cmd->add_option("--max-memory", args->max_memory,
+                  "Stop at the next safe point once the resident memory exceeds this many MB (MiB), "
+                  "and write the mesh improved so far");
+  cmd->add_option("--on-interrupt", args->on_interrupt,
+                  "On Ctrl-C (SIGINT): 'save' writes the mesh improved so far, 'discard' writes nothing; "
+                  "both stop at the next safe point and exit 130")
+      ->capture_default_str();
   cmd->callback([args] { RunImprove(*args); });
 }
 

@@ -7,6 +7,12 @@
 
 namespace tetopt::app {
 
+/// Thrown by a command that has done its work but must exit with a status
+/// other than 0 (e.g. 130 after an interrupt); main() returns code.
+struct ExitStatus {
+  int code = 0;
+};
+
 void RegisterQuality(CLI::App& app);
 void RegisterConvert(CLI::App& app);
 void RegisterGenerate(CLI::App& app);

@@ -20,6 +20,8 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
     return code == 0 ? 0 : 2;
+  } catch (const tetopt::app::ExitStatus& e) {
+    return e.code;
   } catch (const tetopt::Error& e) {
     std::fprintf(stderr, "tetopt: error: %s\n", e.what());
     return 2;

@@ -18,13 +18,14 @@ const char* ToString(SmoothTermination termination) {
     case SmoothTermination::kPassesDone: return "passes_done";
     case SmoothTermination::kConverged: return "converged";
     case SmoothTermination::kNothingToMove: return "nothing_to_move";
+    case SmoothTermination::kStopped: return "stopped";
   }
   return "unknown";
 }
 
 bool FromString(std::string_view name, SmoothTermination* termination) {
   for (SmoothTermination t : {SmoothTermination::kPassesDone, SmoothTermination::kConverged,
-                              SmoothTermination::kNothingToMove}) {
+                              SmoothTermination::kNothingToMove, SmoothTermination::kStopped}) {
     if (name == ToString(t)) {
       *termination = t;
       return true;
@@ -134,7 +135,7 @@ BasicSmoothSummary<E> SmoothCells(typename E::Mesh& mesh, const BasicSmoothOptio
     if (options.order == SmoothOrder::kWorstFirst) RankWorstFirst(topology, cell_quality, order, key);
     const SmoothCounters earlier = schedule.counters();
     const Clock::time_point pass_start = Clock::now();
-    schedule.Pass(order, options.order == SmoothOrder::kWorstFirst);
+    const bool stopped = schedule.Pass(order, options.order == SmoothOrder::kWorstFirst, options.stop);
     BasicSmoothPassStats<E> stats;
     stats.seconds = SecondsSince(pass_start);
     stats.pass = pass;
@@ -142,11 +143,17 @@ BasicSmoothSummary<E> SmoothCells(typename E::Mesh& mesh, const BasicSmoothOptio
     stats.calls = stats.counters.Calls();
     stats.accepted = stats.counters.Accepted();
     stats.us_per_call = stats.calls > 0 ? 1e6 * stats.seconds / static_cast<double>(stats.calls) : 0.0;
+    if (stopped) summary.termination = SmoothTermination::kStopped;
+    if (stopped && stats.calls == 0) break;  // stopped before the pass began
     stats.criterion_minimum =
         MovableMinimum<E>(mesh, topology, options.spec.criterion, cell_quality, options.threads);
     stats.quality = Report(mesh, options.threads);
     summary.passes.push_back(stats);
     if (on_pass) on_pass(stats);
+    if (stopped) {
+      previous_minimum = stats.criterion_minimum;
+      break;
+    }
     const double gain = stats.criterion_minimum - previous_minimum;
     previous_minimum = stats.criterion_minimum;
     if (stats.accepted == 0 || gain < options.min_pass_improvement) {

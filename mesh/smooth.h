@@ -28,9 +28,10 @@ enum class SmoothTermination {
   kPassesDone,     ///< SmoothOptions::passes passes were run
   kConverged,      ///< a pass accepted no move, or raised the minimum by less than the tolerance
   kNothingToMove,  ///< the mesh has no interior vertex
+  kStopped,        ///< SmoothOptions::stop said stop (its reason() says why)
 };
 
-/// Stable name: "passes_done", "converged" or "nothing_to_move".
+/// Stable name: "passes_done", "converged", "nothing_to_move" or "stopped".
 const char* ToString(SmoothTermination termination);
 /// Parses a name written by ToString; false (and *termination unchanged) otherwise.
 bool FromString(std::string_view name, SmoothTermination* termination);
@@ -39,7 +40,8 @@ bool FromString(std::string_view name, SmoothTermination* termination);
 template <typename E>
 struct BasicSmoothPassStats {
   int pass = 0;                 ///< 1 for the first pass
-  std::int64_t calls = 0;       ///< vertices visited (the interior vertices)
+  /// Vertices visited: the interior vertices, fewer in a stopped pass.
+  std::int64_t calls = 0;
   std::int64_t accepted = 0;    ///< moves applied
   double seconds = 0.0;         ///< time of the moves (ranking and statistics excluded)
   double us_per_call = 0.0;     ///< microseconds per call

@@ -4,6 +4,7 @@
 
 #include <limits>
 
+#include "mesh/run_limits.h"
 #include "mesh/smooth_spec.h"
 #include "minimax/options.h"
 
@@ -81,6 +82,10 @@ struct BasicSmoothOptions {
   minimax::Options solver = SmoothSolverDefaults();
   /// Options of the Ceres baseline (ceres:<criterion>).
   SmoothCeresOptions ceres;
+  /// If set (not owned), polled before each vertex move; when it says
+  /// stop, the run ends as SmoothTermination::kStopped after the moves
+  /// made so far (each move is atomic, so the mesh is valid).
+  StopCheck* stop = nullptr;
 };
 using SmoothOptions = BasicSmoothOptions<quality::Criterion>;
 using HexSmoothOptions = BasicSmoothOptions<quality::HexCriterion>;

@@ -21,14 +21,18 @@ BasicSmoothSchedule<E>::BasicSmoothSchedule(const typename BasicVertexSmoother<E
 }
 
 template <typename E>
-void BasicSmoothSchedule<E>::Pass(const std::vector<Index>& order, bool recolour) {
+bool BasicSmoothSchedule<E>::Pass(const std::vector<Index>& order, bool recolour, StopCheck* stop) {
   if (threads_ == 0) {
-    for (const Index v : order) smoothers_.front()->Move(v);
-    return;
+    for (const Index v : order) {
+      if (stop != nullptr && stop->ShouldStop()) return true;
+      smoothers_.front()->Move(v);
+    }
+    return false;
   }
   if (recolour || colouring_.NumColours() == 0)
     colouring_ = ColourVertices(mesh_, topology_.incidence, order);
   for (int c = 0; c < colouring_.NumColours(); ++c) {
+    if (stop != nullptr && stop->ShouldStop()) return true;
     const std::span<const Index> colour = colouring_.Colour(c);
     ParallelFor(static_cast<std::int64_t>(colour.size()), threads_, kChunk,
                 [&](std::int64_t begin, std::int64_t end, int thread) {
@@ -36,6 +40,7 @@ void BasicSmoothSchedule<E>::Pass(const std::vector<Index>& order, bool recolour
                   for (std::int64_t k = begin; k < end; ++k) smoother.Move(colour[k]);
                 });
   }
+  return false;
 }
 
 template <typename E>

@@ -11,6 +11,7 @@
 #include <memory>
 #include <vector>
 
+#include "mesh/run_limits.h"
 #include "mesh/smooth_element.h"
 #include "mesh/smooth_options.h"
 #include "mesh/tet_mesh.h"
@@ -29,7 +30,10 @@ class BasicSmoothSchedule {
   /// One pass over the interior vertices in `order`. The coloured schedule
   /// colours `order` on the first pass and again whenever recolour is set
   /// (worst first: the order changes every pass).
-  void Pass(const std::vector<Index>& order, bool recolour);
+  /// Returns true if `stop` (may be null) stopped the pass early: the
+  /// serial schedule checks it before each move, the coloured one before
+  /// each colour (StopCheck is not thread-safe).
+  bool Pass(const std::vector<Index>& order, bool recolour, StopCheck* stop);
 
   /// The counts of all smoothers, summed.
   SmoothCounters counters() const;

@@ -103,6 +103,10 @@ SwapStageSummary RunStage(TetMesh& mesh, const ConstrainedFaces& constraints, Sw
         ++s.stale_entries;
         continue;
       }
+      if (options.stop != nullptr && options.stop->ShouldStop()) {
+        s.termination = SwapTermination::kStopped;
+        break;
+      }
       ++s.faces_tried;
       const FlipOutcome flip =
           TryFlip(mesh, constraints, t, FaceCorner(q.face), flip_options, w.max_dihedral_key);
@@ -134,12 +138,14 @@ const char* ToString(SwapTermination termination) {
   switch (termination) {
     case SwapTermination::kConverged: return "converged";
     case SwapTermination::kSwapLimit: return "swap-limit";
+    case SwapTermination::kStopped: return "stopped";
   }
   return "unknown";
 }
 
 bool FromString(std::string_view name, SwapTermination* termination) {
-  for (const SwapTermination t : {SwapTermination::kConverged, SwapTermination::kSwapLimit}) {
+  for (const SwapTermination t :
+       {SwapTermination::kConverged, SwapTermination::kSwapLimit, SwapTermination::kStopped}) {
     if (name == ToString(t)) {
       *termination = t;
       return true;
@@ -161,8 +167,12 @@ SwapSummary SwapFaces(TetMesh& mesh, const SwapOptions& options) {
   for (const SwapCriterion criterion : options.criteria) {
     summary.stages.push_back(RunStage(mesh, constraints, criterion, options, workspace));
     summary.seconds += summary.stages.back().seconds;
-    if (summary.stages.back().termination == SwapTermination::kSwapLimit)
-      summary.termination = SwapTermination::kSwapLimit;
+    const SwapTermination t = summary.stages.back().termination;
+    if (t == SwapTermination::kStopped) {
+      summary.termination = t;
+      break;
+    }
+    if (t == SwapTermination::kSwapLimit) summary.termination = t;
   }
   return summary;
 }

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "mesh/flip.h"
+#include "mesh/run_limits.h"
 #include "mesh/swap_criterion.h"
 #include "mesh/tet_mesh.h"
 
@@ -25,14 +26,19 @@ struct SwapOptions {
   /// Relative improvement of the largest dihedral angle that a minmax swap
   /// must reach (unitless); keeps rounding from undoing swaps.
   double minmax_relative_margin = 1e-12;
+  /// If set (not owned), polled before each tried face; when it says stop,
+  /// the stage ends as kStopped and later stages do not run. The mesh is
+  /// valid there: every swap is atomic.
+  StopCheck* stop = nullptr;
 };
 
 enum class SwapTermination {
   kConverged,  ///< the queue ran empty: no queued face could be swapped
   kSwapLimit,  ///< max_swaps_per_stage was reached
+  kStopped,    ///< SwapOptions::stop said stop (its reason() says why)
 };
 
-/// "converged" or "swap-limit".
+/// "converged", "swap-limit" or "stopped".
 const char* ToString(SwapTermination termination);
 bool FromString(std::string_view name, SwapTermination* termination);
 
@@ -60,7 +66,8 @@ struct SwapStageSummary {
 struct SwapSummary {
   std::vector<SwapStageSummary> stages;  ///< one per criterion, in order
   double seconds = 0.0;                  ///< total swapping time
-  /// kSwapLimit if any stage stopped at its limit.
+  /// kStopped if a stage was stopped, else kSwapLimit if any stage
+  /// reached its limit, else kConverged.
   SwapTermination termination = SwapTermination::kConverged;
 };
 

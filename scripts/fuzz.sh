@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets (the "fuzz" preset: clang, ASan + UBSan) in
-# ./build-fuzz and runs each for SECONDS (default 60), one after the other.
+# ./build-fuzz and runs each for SECONDS (default 60), one after the other,
+# or TETOPT_FUZZ_JOBS (default 1) at a time.
 #   scripts/fuzz.sh [SECONDS] [FORMAT...]     FORMAT: medit gmsh vtk vtu tetgen
 # Seeds come from tests/data and tests/data/bad; the grown corpus is kept in
 # build-fuzz/corpus/FORMAT for the next run. Any crash, leak, timeout or
@@ -49,22 +50,41 @@ make_seeds() {
   esac
 }
 
-for format in "${formats[@]}"; do
-  seeds=$out/seeds/$format
-  corpus=$out/corpus/$format
-  make_seeds "$format" "$seeds"
-  mkdir -p "$corpus" "$out/artifacts" "$out/logs"
-  log=$out/logs/$format.log
-  echo "fuzz_$format: ${seconds}s, $(ls "$seeds" | wc -l) seeds, $(ls "$corpus" | wc -l) corpus files"
+# Runs one target; its output goes to $out/logs/FORMAT.log. Fails on a finding.
+run_one() {
+  local format=$1 seeds=$out/seeds/$1 corpus=$out/corpus/$1 log=$out/logs/$1.log
   if ! ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
       "$out/fuzz/fuzz_$format" -max_total_time="$seconds" -max_len=32768 -timeout=10 \
       -rss_limit_mb=2048 -dict="fuzz/$format.dict" -artifact_prefix="$out/artifacts/$format-" \
       -print_final_stats=1 "$corpus" "$seeds" > "$log" 2>&1; then
     tail -n 60 "$log"
     echo "fuzz_$format: FAILED (input saved under $out/artifacts/, log $log)" >&2
-    exit 1
+    return 1
   fi
-  grep -E '^stat::number_of_executed_units|^Done' "$log" | tr '\n' ' '
-  echo
+  echo "fuzz_$format: $(grep -E '^stat::number_of_executed_units|^Done' "$log" | tr '\n' ' ')"
+}
+
+jobs=${TETOPT_FUZZ_JOBS:-1}
+mkdir -p "$out/artifacts" "$out/logs"
+failed=0
+running=0
+for format in "${formats[@]}"; do
+  make_seeds "$format" "$out/seeds/$format"
+  mkdir -p "$out/corpus/$format"
+  echo "fuzz_$format: ${seconds}s, $(ls "$out/seeds/$format" | wc -l) seeds, $(ls "$out/corpus/$format" | wc -l) corpus files"
+  run_one "$format" &
+  running=$((running + 1))
+  if [ "$running" -ge "$jobs" ]; then
+    wait -n || failed=1
+    running=$((running - 1))
+  fi
 done
+while [ "$running" -gt 0 ]; do
+  wait -n || failed=1
+  running=$((running - 1))
+done
+if [ "$failed" != 0 ]; then
+  echo "fuzzing found something: see above" >&2
+  exit 1
+fi
 echo "all fuzz targets ran ${seconds}s without a finding"
