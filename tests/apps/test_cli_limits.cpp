@@ -161,17 +161,18 @@ TEST_CASE(
   const Input in = MakeInput(dir, "in.mesh", 1000);
   // The check count picks where the signal arrives: early in the first
   // swap stage, in the second, during the second smoothing pass. There is
-  // one check per tried face and one per vertex move, so the counts of a
-  // run to the end place them.
+  // one check per tried face and, in the coloured smoothing schedule of
+  // the CLI, one per colour, so the counts of a run to the end place them.
   const Run full = Tetopt("improve " + in.path + " -o " + (dir / "full.mesh").string() + kWork + " --json -");
   REQUIRE(full.status == 0);
   const Json done = Json::parse(full.out);
   const long long first = done["swap"]["stages"][0]["faces_tried"].get<long long>();
   const long long second = done["swap"]["stages"][1]["faces_tried"].get<long long>();
   const long long interior = done["smooth"]["interior_vertices"].get<long long>();
+  const long long colours = done["smooth"]["colours"].get<long long>();
   REQUIRE(done["smooth"]["passes"].size() >= 2);
   SECTION("at three points") {
-    for (const long long k : {50LL, first + second / 2, first + second + interior + interior / 2}) {
+    for (const long long k : {50LL, first + second / 2, first + second + colours + colours / 2}) {
       const std::string env = "TETOPT_TEST_SIGINT_AFTER=" + std::to_string(k);
       INFO(env);
       const std::string out = (dir / "out.mesh").string(), json = (dir / "report.json").string();
@@ -208,7 +209,9 @@ TEST_CASE(
         CHECK(Slurp(in.path) == in.bytes);
         if (k > first + second) {
           CHECK(report["smooth"]["passes"].size() == 2);
-          CHECK(report["smooth"]["passes"][1]["calls"] == interior / 2 - 1);
+          // Stopped before colour colours / 2 of the second pass: some of its moves, not all.
+          CHECK(report["smooth"]["passes"][1]["calls"].get<long long>() > 0);
+          CHECK(report["smooth"]["passes"][1]["calls"].get<long long>() < interior);
         }
       }
     }
