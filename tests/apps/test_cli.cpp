@@ -16,43 +16,19 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli_runner.h"
+
 namespace fs = std::filesystem;
 
 namespace {
 
-struct Run {
-  int status = -1;
-  std::string out, err;
-};
-
-std::string Slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using tetopt_test::Run;
+using tetopt_test::Slurp;
 
 // Runs tetopt with the given arguments (already shell-quoted).
-Run Tetopt(const std::string& args) {
-  static int counter = 0;
-  const fs::path dir = fs::temp_directory_path() / ("tetopt_cli_" + std::to_string(getpid()));
-  fs::create_directories(dir);
-  const fs::path out = dir / ("out" + std::to_string(counter) + ".txt");
-  const fs::path err = dir / ("err" + std::to_string(counter++) + ".txt");
-  const std::string cmd = std::string(TETOPT_EXE) + " " + args + " >" + out.string() + " 2>" + err.string();
-  const int raw = std::system(cmd.c_str());
-  Run r;
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  r.out = Slurp(out);
-  r.err = Slurp(err);
-  return r;
-}
+Run Tetopt(const std::string& args) { return tetopt_test::RunTetopt("tetopt_cli", args); }
 
-fs::path Scratch() {
-  const fs::path dir = fs::temp_directory_path() / ("tetopt_cli_scratch_" + std::to_string(getpid()));
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path Scratch() { return tetopt_test::ScratchDir("tetopt_cli_scratch"); }
 
 }  // namespace
 

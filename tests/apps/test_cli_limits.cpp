@@ -14,6 +14,8 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+
+#include "cli_runner.h"
 #include <sstream>
 #include <string>
 #include <thread>
@@ -23,33 +25,14 @@ using Json = nlohmann::json;
 
 namespace {
 
-struct Run {
-  int status = -1;
-  std::string out, err;
-};
+using tetopt_test::Run;
+using tetopt_test::Slurp;
 
-std::string Slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-fs::path Scratch() {
-  const fs::path dir = fs::temp_directory_path() / ("tetopt_cli_limits_" + std::to_string(getpid()));
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path Scratch() { return tetopt_test::ScratchDir("tetopt_cli_limits"); }
 
 // Runs tetopt with args; env is prepended to the command (e.g. "VAR=1").
 Run Tetopt(const std::string& args, const std::string& env = "") {
-  static int counter = 0;
-  const fs::path out = Scratch() / ("out" + std::to_string(counter) + ".txt");
-  const fs::path err = Scratch() / ("err" + std::to_string(counter++) + ".txt");
-  const std::string cmd = env + (env.empty() ? "" : " ") + std::string(TETOPT_EXE) + " " + args + " >" +
-                          out.string() + " 2>" + err.string();
-  const int raw = std::system(cmd.c_str());
-  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, Slurp(out), Slurp(err)};
+  return tetopt_test::RunTetopt("tetopt_cli_limits", args, env);
 }
 
 int CountLines(const std::string& text) {

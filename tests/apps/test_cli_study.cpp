@@ -16,37 +16,19 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli_runner.h"
+
 namespace fs = std::filesystem;
 using Json = nlohmann::json;
 
 namespace {
 
-struct Run {
-  int status = -1;
-  std::string out, err;
-};
+using tetopt_test::Run;
+using tetopt_test::Slurp;
 
-std::string Slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+fs::path Scratch() { return tetopt_test::ScratchDir("tetopt_cli_study"); }
 
-fs::path Scratch() {
-  const fs::path dir = fs::temp_directory_path() / ("tetopt_cli_study_" + std::to_string(getpid()));
-  fs::create_directories(dir);
-  return dir;
-}
-
-Run Tetopt(const std::string& args) {
-  static int counter = 0;
-  const fs::path out = Scratch() / ("out" + std::to_string(counter) + ".txt");
-  const fs::path err = Scratch() / ("err" + std::to_string(counter++) + ".txt");
-  const std::string cmd = std::string(TETOPT_EXE) + " " + args + " >" + out.string() + " 2>" + err.string();
-  const int raw = std::system(cmd.c_str());
-  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, Slurp(out), Slurp(err)};
-}
+Run Tetopt(const std::string& args) { return tetopt_test::RunTetopt("tetopt_cli_study", args); }
 
 int CountLines(const std::string& text, const std::string& needle) {
   int n = 0;
