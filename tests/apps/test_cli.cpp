@@ -61,7 +61,7 @@ TEST_CASE("generate, quality and convert work end to end") {
 }
 
 TEST_CASE("house2 (negatively oriented) is flipped with one note") {
-  const std::string node = std::string(TETOPT_SHARED_DIR) + "/meshes/house2.node";
+  const std::string node = std::string(TETOPT_TEST_DATA) + "/house2/house2.node";
   Run q = Tetopt("quality " + node + " --json");
   REQUIRE(q.status == 0);
   const auto j = nlohmann::json::parse(q.out);
@@ -72,6 +72,30 @@ TEST_CASE("house2 (negatively oriented) is flipped with one note") {
   CHECK(j["max_dihedral"].get<double>() == Approx(177.293).margin(1e-3));
   CHECK_THAT(q.err, Catch::Contains("negatively oriented"));
   CHECK(std::count(q.err.begin(), q.err.end(), '\n') == 1);
+}
+
+// house2's boundary locks 266 tets: the pipeline must keep them, the
+// volume and the boundary, and may only raise the minimum angle.
+TEST_CASE("house2 through the paper's pipeline keeps volume and validity and raises the minimum") {
+  const std::string node = std::string(TETOPT_TEST_DATA) + "/house2/house2.node";
+  const fs::path out = Scratch() / "house2_improved.mesh";
+  const Run r = Tetopt("improve " + node + " -o " + out.string() +
+                       " --swap insphere,minmax --smooth opt:maxmin-sine --passes 3 --json -");
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  const auto& before = j["before"];
+  const auto& after = j["after"];
+  CHECK(after["inverted"] == 0);
+  CHECK(after["vertices"] == before["vertices"]);
+  CHECK(after["volume"].get<double>() == Approx(before["volume"].get<double>()).epsilon(1e-12));
+  CHECK(after["min_dihedral"].get<double>() > before["min_dihedral"].get<double>());
+  CHECK(after["max_dihedral"].get<double>() < before["max_dihedral"].get<double>());
+  const Run q = Tetopt("quality " + out.string() + " --json");
+  REQUIRE(q.status == 0);
+  const auto written = nlohmann::json::parse(q.out);
+  CHECK(written["min_dihedral"] == after["min_dihedral"]);
+  CHECK(written["inverted"] == 0);
 }
 
 TEST_CASE("every hostile file gives exit 2, one line naming the file, and no output") {
