@@ -168,10 +168,12 @@ void RunSmoothStage(SmoothOptions o, ImproveState& s) {
 }
 
 // A hex mesh is smoothed only; its inverted hexes are refused at reading.
-void RunImproveHexes(HexMesh mesh, const ImproveArgs& a) {
+void RunImproveHexes(HexMesh mesh, const ImproveArgs& a, StopCheck* stop) {
   if (!a.swap.empty()) throw Error(a.input + ": --swap works on tet meshes only; this is a hex mesh");
+  if (a.threads < 0) throw Error("--threads must be >= 0");
   RunImproveHex(std::move(mesh), {a.input, a.output, a.json, a.smooth, a.passes, a.order,
-                                  a.min_pass_improvement, a.sharpness});
+                                  a.min_pass_improvement, a.sharpness, ThreadCount(a), stop,
+                                  a.on_interrupt == "save"});
 }
 
 // The limits of the command line; throws on a bad value.
@@ -237,7 +239,7 @@ void RunImprove(const ImproveArgs& a) {
   ScopedInterruptFlag interrupt;
   StopCheck stop(ParseLimits(a, interrupt));
   AnyMesh any = ReadAnyMesh(a.input, ParseElementOption(a.element));
-  if (any.kind == ElementKind::kHex) return RunImproveHexes(std::move(any.hexes), a);
+  if (any.kind == ElementKind::kHex) return RunImproveHexes(std::move(any.hexes), a, &stop);
   const bool json_to_stdout = a.json == "-";
   const std::vector<SwapCriterion> swap_criteria =
       a.swap.empty() ? std::vector<SwapCriterion>{} : ParseSwapSpec(a.swap);

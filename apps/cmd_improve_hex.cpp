@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "apps/commands.h"
 #include "apps/improve_hex.h"
 #include "apps/smooth_report.h"
 #include "mesh/atomic_file.h"
@@ -29,6 +30,8 @@ HexSmoothOptions ParseHexSmoothArgs(const HexImproveArgs& a) {
   o.passes = a.passes;
   o.min_pass_improvement = a.min_pass_improvement;
   o.ceres.sharpness = a.sharpness;
+  o.threads = a.threads;
+  o.stop = a.stop;
   return o;
 }
 
@@ -56,7 +59,17 @@ void RunImproveHex(HexMesh mesh, const HexImproveArgs& a) {
   }
   const HexQualityReport after = ComputeQualityReport(mesh);
   report["after"] = Json::parse(QualityReportJson(after));
+  const StopReason reason = a.stop != nullptr ? a.stop->reason() : StopReason::kNone;
+  report["limits"]["termination"] = reason == StopReason::kNone ? "completed" : ToString(reason);
+  if (reason == StopReason::kInterrupted && !a.save_on_interrupt) {
+    std::fprintf(stderr, "tetopt: interrupted; wrote nothing (--on-interrupt save keeps the mesh improved so far)\n");
+    throw ExitStatus{130};
+  }
+  if (reason != StopReason::kNone)
+    std::fprintf(stderr, "tetopt: stopped (%s); writing the mesh improved so far to %s\n", ToString(reason),
+                 a.output.c_str());
   WriteMesh(mesh, a.output);
+  if (reason == StopReason::kInterrupted) throw ExitStatus{130};
   if (a.json == "-") {
     std::printf("%s\n", report.dump(2).c_str());
     return;

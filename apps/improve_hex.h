@@ -6,6 +6,7 @@
 #include <string>
 
 #include "mesh/hex_mesh.h"
+#include "mesh/run_limits.h"
 
 namespace tetopt::app {
 
@@ -17,10 +18,15 @@ struct HexImproveArgs {
   std::string order;
   double min_pass_improvement = 0.0;
   double sharpness = 0.0;
+  int threads = 1;             ///< smoothing threads (>= 1: the coloured schedule, as for tets)
+  StopCheck* stop = nullptr;   ///< --time-limit, --max-memory and Ctrl-C; may be null
+  bool save_on_interrupt = false;  ///< --on-interrupt save
 };
 
 /// Smooths `mesh` (read from a.input) and writes it to a.output. Throws
-/// tetopt::Error for a tet criterion or a bad option.
+/// tetopt::Error for a tet criterion or a bad option. A stop by a limit
+/// still writes the mesh; a Ctrl-C writes it only with save_on_interrupt,
+/// and then throws ExitStatus{130}.
 void RunImproveHex(HexMesh mesh, const HexImproveArgs& a);
 
 }  // namespace tetopt::app

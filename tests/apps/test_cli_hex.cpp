@@ -25,7 +25,9 @@ using tetopt_test::Slurp;
 
 fs::path Scratch() { return tetopt_test::ScratchDir("tetopt_cli_hex"); }
 
-Run Tetopt(const std::string& args) { return tetopt_test::RunTetopt("tetopt_cli_hex", args); }
+Run Tetopt(const std::string& args, const std::string& env = "") {
+  return tetopt_test::RunTetopt("tetopt_cli_hex", args, env);
+}
 
 std::string Bad(const std::string& name) { return std::string(TETOPT_TEST_DATA) + "/bad/" + name; }
 
@@ -66,6 +68,42 @@ TEST_CASE("generate hexgrid, quality and improve a hex mesh") {
   Run q2 = Tetopt("quality " + out + " --json");
   REQUIRE(q2.status == 0);
   CHECK(Json::parse(q2.out)["min_scaled_jacobian"] == report["after"]["min_scaled_jacobian"]);
+}
+
+// The hex path honours the same limits and Ctrl-C policy as the tet path.
+// The hook raises SIGINT at the 10th stop check: smoothing checks once per
+// colour, so that is during the second pass.
+TEST_CASE("improve on a hex mesh stops at a time limit and on Ctrl-C") {
+  const std::string grid = (Scratch() / "limits_grid.mesh").string();
+  REQUIRE(Tetopt("generate hexgrid --n 8 --perturb 0.4 --seed 3 -o " + grid).status == 0);
+  const std::string out = (Scratch() / "limits_out.mesh").string();
+  const std::string smooth = " --smooth opt:maxmin-scaled-jacobian --passes 6 --json -";
+
+  fs::remove(out);
+  const Run t = Tetopt("improve " + grid + " -o " + out + smooth + " --time-limit 0");
+  INFO(t.err);
+  REQUIRE(t.status == 0);
+  const Json limited = Json::parse(t.out);
+  CHECK(limited["limits"]["termination"] == "time-limit");
+  CHECK(limited["smooth"]["termination"] == "stopped");
+  CHECK(fs::exists(out));
+  const Run q = Tetopt("quality " + out + " --json");
+  REQUIRE(q.status == 0);
+  CHECK(Json::parse(q.out)["inverted"] == 0);
+
+  fs::remove(out);
+  const Run discard = Tetopt("improve " + grid + " -o " + out + smooth, "TETOPT_TEST_SIGINT_AFTER=10");
+  CHECK(discard.status == 130);
+  CHECK_THAT(discard.err, Catch::Contains("wrote nothing"));
+  CHECK_FALSE(fs::exists(out));
+
+  const Run save =
+      Tetopt("improve " + grid + " -o " + out + smooth + " --on-interrupt save", "TETOPT_TEST_SIGINT_AFTER=10");
+  CHECK(save.status == 130);
+  REQUIRE(fs::exists(out));
+  const Run q2 = Tetopt("quality " + out + " --json");
+  REQUIRE(q2.status == 0);
+  CHECK(Json::parse(q2.out)["inverted"] == 0);
 }
 
 TEST_CASE("hex command errors are one line with exit status 2") {
