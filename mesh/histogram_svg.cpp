@@ -4,25 +4,13 @@
 #include <cmath>
 #include <cstdio>
 
+#include "mesh/xml_escape.h"
+
 namespace tetopt {
 namespace {
 
 constexpr const char* kColors[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b",
                                    "#e377c2", "#7f7f7f"};
-
-std::string Escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '&': out += "&amp;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
 
 std::string Fmt(const char* format, double a, double b = 0, double c = 0, double d = 0) {
   char buf[160];
@@ -55,7 +43,7 @@ std::string PlotBody(std::span<const BinnedSeries> series, const HistogramAxis& 
   std::string svg;
   svg += Fmt("<rect width=\"%.0f\" height=\"%.0f\" fill=\"white\"/>\n", o.width, o.height);
   svg += "<text x=\"" + Fmt("%.1f", left + w / 2) + Fmt("\" y=\"%.1f\" text-anchor=\"middle\" ", 22 * scale) +
-         Fmt("font-size=\"%.1f\">", font * 1.25) + Escape(o.title) + "</text>\n";
+         Fmt("font-size=\"%.1f\">", font * 1.25) + XmlEscape(o.title) + "</text>\n";
   // Shaded bands: the poor-quality ranges (for angles, the paper's < 18
   // and > 162 degrees).
   for (const auto& band : axis.bands)
@@ -74,7 +62,7 @@ std::string PlotBody(std::span<const BinnedSeries> series, const HistogramAxis& 
            Fmt(tick_format, d) + "</text>\n";
   }
   svg += Fmt("<text x=\"%.1f\" y=\"%.1f\" text-anchor=\"middle\">", left + w / 2, o.height - 10.0 * scale) +
-         Escape(axis.label) + "</text>\n";
+         XmlEscape(axis.label) + "</text>\n";
   if (o.log_scale) {
     for (int e = 0; e <= static_cast<int>(log_top); ++e) {
       const double c = std::pow(10.0, e);
@@ -91,7 +79,7 @@ std::string PlotBody(std::span<const BinnedSeries> series, const HistogramAxis& 
     }
   }
   svg += Fmt("<text transform=\"translate(%.1f ", 16 * scale) + Fmt("%.1f) rotate(-90)\" text-anchor=\"middle\">", top + h / 2) +
-         Escape(axis.count_label) + (o.log_scale ? " (log scale)" : "") + "</text>\n";
+         XmlEscape(axis.count_label) + (o.log_scale ? " (log scale)" : "") + "</text>\n";
   // One step curve per series; in before/after style the first is a grey
   // area and the others are outlines drawn over it.
   const bool before_after = o.style == HistogramStyle::kBeforeAfter;
@@ -115,7 +103,7 @@ std::string PlotBody(std::span<const BinnedSeries> series, const HistogramAxis& 
     svg += Fmt("<rect x=\"%.1f\" y=\"%.1f\" ", legend_x, ly - 10 * scale) +
            Fmt("width=\"%.1f\" height=\"%.1f\" ", 12 * scale, 12 * scale) + "fill=\"" + color +
            "\" fill-opacity=\"0.5\" stroke=\"" + color + "\"/>\n";
-    svg += Fmt("<text x=\"%.1f\" y=\"%.1f\">", legend_x + 18 * scale, ly) + Escape(series[i].label) + "</text>\n";
+    svg += Fmt("<text x=\"%.1f\" y=\"%.1f\">", legend_x + 18 * scale, ly) + XmlEscape(series[i].label) + "</text>\n";
   }
   return svg;
 }
@@ -169,7 +157,7 @@ std::string DihedralHistogramGridSvg(std::span<const HistogramPanel> panels, con
                         "font-family=\"sans-serif\" font-size=\"9\">\n",
                         width, height, width, height);
   svg += Fmt("<rect width=\"%.0f\" height=\"%.0f\" fill=\"white\"/>\n", width, height);
-  svg += Fmt("<text x=\"%.1f\" y=\"24\" text-anchor=\"middle\" font-size=\"16\">", width / 2) + Escape(g.title) +
+  svg += Fmt("<text x=\"%.1f\" y=\"24\" text-anchor=\"middle\" font-size=\"16\">", width / 2) + XmlEscape(g.title) +
          "</text>\n";
   for (std::size_t i = 0; i < panels.size(); ++i) {
     HistogramSvgOptions o;

@@ -22,6 +22,7 @@
 #include "mesh/text_reader.h"
 #include "mesh/text_writer.h"
 #include "mesh/vtk_cells.h"
+#include "mesh/xml_escape.h"
 #include "mesh/xml_scanner.h"
 
 namespace tetopt {
@@ -201,17 +202,7 @@ namespace {
 void Open(TextWriter& out, std::string_view type, std::string_view name, int components) {
   out << "        <DataArray type=\"" << type << '"';
   if (!name.empty()) {
-    out << " Name=\"";
-    for (char c : name) {
-      switch (c) {
-        case '&': out << "&amp;"; break;
-        case '<': out << "&lt;"; break;
-        case '>': out << "&gt;"; break;
-        case '"': out << "&quot;"; break;
-        default: out << c;
-      }
-    }
-    out << '"';
+    out << " Name=\"" << XmlEscape(name) << '"';
   }
   if (components != 1) out << " NumberOfComponents=\"" << components << '"';
   out << " format=\"ascii\">\n";

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "mesh/histogram_svg.h"
+#include "mesh/xml_escape.h"
 
 namespace tetopt {
 namespace {
@@ -39,20 +40,6 @@ std::string Percent(double pct) {
 }
 
 std::string Seconds(double s) { return Printf(s >= 10 ? "%.1f" : s >= 0.1 ? "%.3f" : "%.4f", s); }
-
-std::string Escape(std::string_view s) {
-  std::string out;
-  for (const char c : s) {
-    switch (c) {
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '&': out += "&amp;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
 
 // Mesh names and specs as file-name parts: [A-Za-z0-9._-] only.
 std::string FileSafe(std::string_view s) {
@@ -530,12 +517,12 @@ std::string StudyReportHtml(const StudySummary& s, const StudyReportOptions& o) 
       "details{margin:0.3em 0 1em} summary{cursor:pointer;color:#245}\n"
       "figure{display:inline-block;margin:4px} svg{max-width:100%;height:auto}\n"
       "</style>\n</head>\n<body>\n<h1>tetopt study</h1>\n";
-  if (!o.command.empty()) h += "<p>Command: <code>" + Escape(o.command) + "</code></p>\n";
+  if (!o.command.empty()) h += "<p>Command: <code>" + XmlEscape(o.command) + "</code></p>\n";
   h += "<p>Dihedral angles in degrees; shares in percent of all dihedral angles. " +
        std::to_string(s.options.passes) + " smoothing passes per run (timing runs: " +
        std::to_string(s.options.timing_passes) + "). Study time " + Seconds(s.seconds) + " s.";
   if (o.reference)
-    h += " Rows marked <em>paper</em> are the paper's published figures (" + Escape(o.reference_source) +
+    h += " Rows marked <em>paper</em> are the paper's published figures (" + XmlEscape(o.reference_source) +
          "); our meshes are generated anew and differ from the paper's.";
   h += "</p>\n<h2 id=\"meshes\">Meshes and the best pipeline on each</h2>\n<table id=\"meshes-table\">\n"
        "<tr><th>mesh</th><th>paper's mesh</th><th>vertices</th><th>tets</th><th>min dihed</th><th>max dihed</th>"
@@ -543,10 +530,10 @@ std::string StudyReportHtml(const StudySummary& s, const StudyReportOptions& o) 
   for (const StudyMeshResult& m : s.meshes) {
     const StudyRun& b = m.runs[m.best_run];
     const std::string best = m.best_run == 0 ? "the input" : (b.swap == "none" ? "" : b.swap + ", ") + b.smooth;
-    h += "<tr><td>" + Escape(m.name) + "</td><td>" + Escape(m.paper_key.empty() ? "" : PaperMeshLabel(m.paper_key)) +
+    h += "<tr><td>" + XmlEscape(m.name) + "</td><td>" + XmlEscape(m.paper_key.empty() ? "" : PaperMeshLabel(m.paper_key)) +
          "</td><td>" + std::to_string(m.initial.vertices) + "</td><td>" + std::to_string(m.initial.tets) +
          "</td><td>" + Angle(m.initial.min_dihedral) + "</td><td>" + Angle(m.initial.max_dihedral) + "</td><td>" +
-         Escape(best) + "</td><td>" + Angle(b.after.min_dihedral) + "</td><td>" + Angle(b.after.max_dihedral) +
+         XmlEscape(best) + "</td><td>" + Angle(b.after.min_dihedral) + "</td><td>" + Angle(b.after.max_dihedral) +
          "</td><td>" + Percent(b.after.pct_below_12) + "</td><td>" + Percent(b.after.pct_above_168) + "</td></tr>\n";
   }
   h += "</table>\n";
@@ -556,22 +543,22 @@ std::string StudyReportHtml(const StudySummary& s, const StudyReportOptions& o) 
   for (const StudyTable& t : s.tables) {
     const RenderedTable r = Render(s, t, o.reference);
     if (first || t.experiment != last)
-      h += std::string("<h2>") + Escape(ExperimentHeading(t.experiment)) + "</h2>\n";
+      h += std::string("<h2>") + XmlEscape(ExperimentHeading(t.experiment)) + "</h2>\n";
     first = false;
     last = t.experiment;
-    h += "<h3>" + Escape(t.title) + "</h3>\n<table id=\"" + Escape(FileSafe(t.id)) + "\" class=\"study " +
+    h += "<h3>" + XmlEscape(t.title) + "</h3>\n<table id=\"" + XmlEscape(FileSafe(t.id)) + "\" class=\"study " +
          ToString(t.experiment) + "\">\n";
     if (!r.caption.empty()) {
       std::string caption = r.caption;  // Markdown code spans read as plain text here
       std::erase(caption, '`');
-      h += "<caption>" + Escape(caption) + "</caption>\n";
+      h += "<caption>" + XmlEscape(caption) + "</caption>\n";
     }
     h += "<tr>";
-    for (const std::string& c : r.header) h += "<th>" + Escape(c) + "</th>";
+    for (const std::string& c : r.header) h += "<th>" + XmlEscape(c) + "</th>";
     h += "</tr>\n";
     for (const Cells& row : r.rows) {
       h += row.paper ? "<tr class=\"paper\">" : "<tr>";
-      for (const std::string& c : row.cells) h += "<td>" + Escape(c) + "</td>";
+      for (const std::string& c : row.cells) h += "<td>" + XmlEscape(c) + "</td>";
       h += "</tr>\n";
     }
     h += "</table>\n";
