@@ -29,7 +29,7 @@ ConstrainedFaces::ConstrainedFaces(const TetMesh& mesh) {
   }
 }
 
-bool ConstrainedFaces::IsConstrained(const TetMesh& mesh, Index t, int f) const {
+bool ConstrainedFaces::IsConstrainedSlow(const TetMesh& mesh, Index t, int f) const {
   if (!one_region_ && mesh.Region(t) != mesh.Region(FaceTet(mesh.Neighbor(t, f)))) return true;
   if (interfaces_.empty()) return false;
   return std::binary_search(interfaces_.begin(), interfaces_.end(), SortedKey(mesh.FaceVertices(t, f)));

@@ -21,12 +21,18 @@ class ConstrainedFaces {
   /// regions or it is an interface triangle. Boundary faces are never
   /// removable either, but they are the caller's business (2-2 swaps change
   /// their triangulation without moving them).
-  bool IsConstrained(const TetMesh& mesh, Index t, int f) const;
+  bool IsConstrained(const TetMesh& mesh, Index t, int f) const {
+    return (!one_region_ || !interfaces_.empty()) && IsConstrainedSlow(mesh, t, f);
+  }
 
   /// Number of interface triangles known.
   Index NumInterfaces() const { return static_cast<Index>(interfaces_.size()); }
 
  private:
+  // Inline above: most meshes have one region and no interfaces, and swapping
+  // asks once per face tried.
+  bool IsConstrainedSlow(const TetMesh& mesh, Index t, int f) const;
+
   using Key = std::array<Index, 3>;
   std::vector<Key> interfaces_;
   bool one_region_ = true;  // then no face separates regions

@@ -42,11 +42,15 @@ FaceConfig ClassifyFace(const TetMesh& mesh, Index t, int f) {
   c.face = {tv[kFaceCorners[f][0]], tv[kFaceCorners[f][1]], tv[kFaceCorners[f][2]]};
   const Eigen::Vector3d& pa = mesh.Point(c.a);
   const Eigen::Vector3d& pb = mesh.Point(c.b);
+  const Eigen::Vector3d* const fan[3] = {&mesh.Point(c.face[0]), &mesh.Point(c.face[1]),
+                                         &mesh.Point(c.face[2])};
+  int signs[3];
+  Orient3dFan(pa, pb, fan, signs);
   int positive = 0, negative = 0;
   for (int i = 0; i < 3; ++i) {
-    c.signs[i] = Orient3d(pa, mesh.Point(c.face[i]), mesh.Point(c.face[(i + 1) % 3]), pb);
-    positive += c.signs[i] > 0;
-    negative += c.signs[i] < 0;
+    c.signs[i] = signs[i];
+    positive += signs[i] > 0;
+    negative += signs[i] < 0;
   }
   c.old_tets[0] = t;
   c.old_tets[1] = u;

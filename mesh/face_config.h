@@ -58,7 +58,7 @@ struct FaceConfig {
   Index s = kNoIndex;              ///< kBackedQuad: the apex shared by t' and u'
   std::array<Index, 4> old_tets{};  ///< the tets the swap removes
   int num_old = 0;
-  std::array<Tet, 4> new_tets{};   ///< the tets the swap creates
+  std::array<Tet, 4> new_tets;     ///< the tets the swap creates (the first num_new)
   std::array<int, 4> new_orientation{};  ///< exact Orient3d sign of each new tet
   int num_new = 0;
   /// kBoundaryQuad: boundary face numbers of t's and u's faces across edge i.

@@ -198,6 +198,47 @@ int Orient2dExpansion(const Expansion<2> (&u)[2][2]) {
   return det.Sign();
 }
 
+// Stage 2, first step: det[u, v, w] of exact double differences in
+// compensated (double-double) arithmetic, with a certified bound; kUndecided
+// when the bound cannot decide. Notation: for each k, p = fl(v_k1 w_k2),
+// q = fl(v_k2 w_k1), pl and ql their FMA errors (|pl| <= eps |p|), and
+// (mh, e) = TwoSum(p, -q), ml = fl(fl(e + pl) - ql), so the exact minor is
+// M = mh + ml + d with |d| <= 2.01 eps^2 (|mh| + |p| + |q|). The terms u_k mh
+// are split exactly by TwoProduct into h + l, the h summed by TwoSum, and
+// every error term (the l, the TwoSum errors, u_k ml) gathered in c. With
+// T = sum |u_k| (|mh| + |p| + |q|): the gathered terms are at most
+// 4.02 eps T in sum, so c (9 roundings) carries at most 36.2 eps^2 T of error,
+// the d add 2.01 eps^2 T, and the final sum eps |D~|. The bound
+// 2 eps |D~| + 64 eps^2 T covers that, T's roundings and, since every
+// nonzero difference lies in [2^-300, 2^300] (so T >= 2^-900 when nonzero),
+// any subnormal rounding (at most 2^-1071).
+int Orient3dCompensated(const double (&u)[3][3]) {
+  for (int i = 0; i < 3; ++i) {
+    for (int k = 0; k < 3; ++k) {
+      const double x = std::abs(u[i][k]);
+      if (x != 0.0 && !(x >= 0x1p-300 && x <= 0x1p+300)) return kUndecided;
+    }
+  }
+  double sum = 0.0, c = 0.0, t = 0.0;
+  for (int k = 0; k < 3; ++k) {
+    const int k1 = (k + 1) % 3, k2 = (k + 2) % 3;
+    const double p = u[1][k1] * u[2][k2], pl = std::fma(u[1][k1], u[2][k2], -p);
+    const double q = u[1][k2] * u[2][k1], ql = std::fma(u[1][k2], u[2][k1], -q);
+    double mh = 0.0, e = 0.0;
+    TwoSum(p, -q, &mh, &e);
+    const double ml = (e + pl) - ql;
+    const double h = u[0][k] * mh, l = std::fma(u[0][k], mh, -h);
+    double next = 0.0, error = 0.0;
+    TwoSum(sum, h, &next, &error);
+    sum = next;
+    c += (error + l) + u[0][k] * ml;
+    t += std::abs(u[0][k]) * ((std::abs(mh) + std::abs(p)) + std::abs(q));
+  }
+  if (t == 0.0) return 0;  // every product is zero, so is the determinant
+  const double det = sum + c;
+  return CertifiedSign(det, 2.0 * kEpsilon * std::abs(det) + 64.0 * kEpsilon * kEpsilon * t);
+}
+
 // Stage 3: det[u, v, w] of the exact differences u = b - a, v = c - a,
 // w = d - a.
 [[gnu::noinline]] int Orient3dExpansion(const Expansion<2> (&u)[3][3]) {
@@ -471,6 +512,21 @@ constexpr bool Skips(PredicateStage first, PredicateStage stage) {
     for (int k = 0; k < 3; ++k) p[i][k] = (*points[i])[k];
   }
   if (!AllFinite(&p[0][0], 12)) return {0, PredicateStage::kFilter};
+  if (!Skips(first, PredicateStage::kDifferences)) {
+    double u[3][3];
+    bool exact = true;
+    for (int i = 0; i < 3 && exact; ++i) {
+      for (int k = 0; k < 3; ++k) {
+        double lo = 0.0;
+        TwoDiff(p[i + 1][k], p[0][k], &u[i][k], &lo);
+        exact = exact && lo == 0.0 && std::isfinite(u[i][k]);
+      }
+    }
+    if (exact) {
+      const int sign = Orient3dCompensated(u);
+      if (sign != kUndecided) return {sign, PredicateStage::kDifferences};
+    }
+  }
   if (Skips(first, PredicateStage::kExpansion) ||
       !ScaleIntoWindow(&p[0][0], 12, kOrient3dWindow)) {
     return {Orient3dRational(p), PredicateStage::kRational};

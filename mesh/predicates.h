@@ -34,6 +34,12 @@ inline int InSphere(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                     const Eigen::Vector3d& c, const Eigen::Vector3d& d,
                     const Eigen::Vector3d& e);
 
+/// The three orientations of a fan around segment ab, as in ClassifyFace:
+/// signs[i] = Orient3d(a, p[i], p[(i + 1) % 3], b) for i = 0, 1, 2, each
+/// exact. Cheaper than three calls: the differences from a are shared.
+inline void Orient3dFan(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                        const Eigen::Vector3d* const (&p)[3], int (&signs)[3]);
+
 /// Sign of the 2D orientation of (a, b, c) projected onto the coordinate
 /// plane that drops axis `drop_axis` (0, 1 or 2): +1 counterclockwise.
 /// Used for exact coplanar tests on points known to be coplanar.
@@ -60,6 +66,14 @@ inline constexpr int kUndecided = 2;         // filter result when the sign is n
 inline constexpr double kOrient2dBound = 5.0 * kEpsilon;
 inline constexpr double kOrient3dBound = 9.0 * kEpsilon;
 inline constexpr double kInSphereBound = 17.0 * kEpsilon;
+// The in-sphere filter's cheap tier bounds the exact permanent P by
+// 72 M^2 mx my mz (M, mx, my, mz: the largest computed difference overall
+// and per axis), which the rounded differences and the 4 roundings of the
+// product C~ raise by at most (1 - eps)^-9; with C~ >= 2^-600 every partial
+// product is normal and the underflow error (2^-683) is below 2^-83 C~. So
+// |computed - exact| <= 16 eps / (1 - 16 eps) 72 C~ (1 + 10 eps) + 2^-83 C~
+// < 1160 eps C~, and 1280 eps C~ (rounded once) covers it.
+inline constexpr double kInSphereCheapBound = 1280.0 * kEpsilon;
 
 // Underflow guards. orient2d: at most 2 * 2^-1075 of absolute error, far
 // below eps P~ >= 2^-953. orient3d: with |differences| <= 2^128 at most
@@ -146,6 +160,18 @@ inline int CertifiedSign(double det, double bound) {
   const double det = (alift * bcd - blift * acd) + (clift * abd - dlift * abc);
 
   const double aaz = std::abs(az), abz = std::abs(bz), acz = std::abs(cz), adz = std::abs(dz);
+  const double mx = std::max(std::max(std::abs(ax), std::abs(bx)), std::max(std::abs(cx), std::abs(dx)));
+  const double my = std::max(std::max(std::abs(ay), std::abs(by)), std::max(std::abs(cy), std::abs(dy)));
+  const double mz = std::max(std::max(aaz, abz), std::max(acz, adz));
+  const double max_difference = MaxOf(mx, my, mz);
+  if (!(max_difference <= kMaxFilterDifference)) return kUndecided;
+  // Cheap tier: the permanent is at most 72 M^2 mx my mz (a lift is at most
+  // 3 M^2, a 3x3 permanent at most 6 mx my mz).
+  const double cheap = (max_difference * max_difference) * ((mx * my) * mz);
+  if (cheap >= kInSphereMinPermanent) {
+    const int sign = CertifiedSign(det, kInSphereCheapBound * cheap);
+    if (sign != kUndecided) return sign;
+  }
   const double pab = std::abs(axby) + std::abs(bxay), pac = std::abs(axcy) + std::abs(cxay);
   const double pad = std::abs(axdy) + std::abs(dxay), pbc = std::abs(bxcy) + std::abs(cxby);
   const double pbd = std::abs(bxdy) + std::abs(dxby), pcd = std::abs(cxdy) + std::abs(dxcy);
@@ -154,13 +180,45 @@ inline int CertifiedSign(double det, double bound) {
   const double pabd = aaz * pbd + abz * pad + adz * pab;
   const double pabc = aaz * pbc + abz * pac + acz * pab;
   const double permanent = (alift * pbcd + blift * pacd) + (clift * pabd + dlift * pabc);
-  const double max_difference = std::max(
-      std::max(MaxOf(std::abs(ax), std::abs(ay), aaz), MaxOf(std::abs(bx), std::abs(by), abz)),
-      std::max(MaxOf(std::abs(cx), std::abs(cy), acz), MaxOf(std::abs(dx), std::abs(dy), adz)));
-  if (!(permanent >= kInSphereMinPermanent && max_difference <= kMaxFilterDifference)) {
-    return kUndecided;
-  }
+  if (!(permanent >= kInSphereMinPermanent)) return kUndecided;
   return CertifiedSign(det, kInSphereBound * permanent);
+}
+
+// The fan's determinants det[u_i, u_j, w] = w . (u_i x u_j), with u_i =
+// p_i - a, u_j = p_{(i+1)%3} - a and w = b - a: every monomial has the 8
+// roundings of Orient3dFilter, so its bound and guards apply unchanged
+// (the difference guard is taken over all 12 differences, which can only
+// leave more signs undecided).
+[[gnu::always_inline]] inline void Orient3dFanFilter(const Eigen::Vector3d& a,
+                                                    const Eigen::Vector3d& b,
+                                                    const Eigen::Vector3d* const (&p)[3],
+                                                    int (&signs)[3]) {
+  double u[3][3];
+  double max_difference = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    for (int k = 0; k < 3; ++k) {
+      u[i][k] = (*p[i])[k] - a[k];
+      max_difference = std::max(max_difference, std::abs(u[i][k]));
+    }
+  }
+  const double wx = b[0] - a[0], wy = b[1] - a[1], wz = b[2] - a[2];
+  const double awx = std::abs(wx), awy = std::abs(wy), awz = std::abs(wz);
+  max_difference = std::max(max_difference, MaxOf(awx, awy, awz));
+  const bool in_range = max_difference <= kMaxFilterDifference;
+  for (int i = 0; i < 3; ++i) {
+    const double* x = u[i];
+    const double* y = u[(i + 1) % 3];
+    const double yz = x[1] * y[2], zy = x[2] * y[1];
+    const double zx = x[2] * y[0], xz = x[0] * y[2];
+    const double xy = x[0] * y[1], yx = x[1] * y[0];
+    const double det = wx * (yz - zy) + wy * (zx - xz) + wz * (xy - yx);
+    const double permanent = awx * (std::abs(yz) + std::abs(zy)) +
+                             awy * (std::abs(zx) + std::abs(xz)) +
+                             awz * (std::abs(xy) + std::abs(yx));
+    signs[i] = in_range && permanent >= kOrient3dMinPermanent
+                   ? CertifiedSign(det, kOrient3dBound * permanent)
+                   : kUndecided;
+  }
 }
 
 /// The exact sign after an undecided filter (every stage after it).
@@ -179,12 +237,22 @@ inline int Orient3d(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
   return predicates_internal::Orient3dAdaptive(a, b, c, d);
 }
 
-inline int InSphere(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
-                    const Eigen::Vector3d& c, const Eigen::Vector3d& d,
-                    const Eigen::Vector3d& e) {
+// Forced inline: GCC kept it out of line, a call per in-sphere test.
+[[gnu::always_inline]] inline int InSphere(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                                           const Eigen::Vector3d& c, const Eigen::Vector3d& d,
+                                           const Eigen::Vector3d& e) {
   const int sign = predicates_internal::InSphereFilter(a, b, c, d, e);
   if (sign != predicates_internal::kUndecided) [[likely]] return sign;
   return predicates_internal::InSphereAdaptive(a, b, c, d, e);
+}
+
+inline void Orient3dFan(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                        const Eigen::Vector3d* const (&p)[3], int (&signs)[3]) {
+  predicates_internal::Orient3dFanFilter(a, b, p, signs);
+  for (int i = 0; i < 3; ++i) {
+    if (signs[i] != predicates_internal::kUndecided) [[likely]] continue;
+    signs[i] = predicates_internal::Orient3dAdaptive(a, *p[i], *p[(i + 1) % 3], b);
+  }
 }
 
 }  // namespace tetopt

@@ -73,6 +73,25 @@ void QueueNewTets(const TetMesh& mesh, const FlipOutcome& flip, SwapWorkspace& w
   }
 }
 
+// The queue visits tets in no useful memory order, and each try stalls on
+// loading its two tets. Two steps ahead of use: entry i + 16's tet, then, once
+// that has arrived, entry i + 8's neighbour across the queued face.
+void Prefetch(const TetMesh& mesh, const SwapWorkspace& w, std::size_t i) {
+  constexpr std::size_t kFar = 16, kNear = 8;
+  if (i + kFar < w.current.size()) {
+    const Index t = FaceTet(w.current[i + kFar].face);
+    mesh.PrefetchTet(t);
+    __builtin_prefetch(&w.generation[t]);
+  }
+  if (i + kNear < w.current.size()) {
+    const FaceRef face = w.current[i + kNear].face;
+    const Index t = FaceTet(face);
+    if (!mesh.IsLive(t) || mesh.IsBoundaryFace(t, FaceCorner(face))) return;
+    const Index u = FaceTet(mesh.Neighbor(t, FaceCorner(face)));
+    if (u >= 0 && u < mesh.NumTetSlots()) mesh.PrefetchTet(u);
+  }
+}
+
 SwapStageSummary RunStage(TetMesh& mesh, const ConstrainedFaces& constraints, SwapCriterion criterion,
                           const SwapOptions& options, SwapWorkspace& w) {
   const auto start = std::chrono::steady_clock::now();
@@ -97,7 +116,10 @@ SwapStageSummary RunStage(TetMesh& mesh, const ConstrainedFaces& constraints, Sw
   std::int64_t total = 0;
   while (!w.current.empty() && s.termination == SwapTermination::kConverged) {
     ++s.passes;
-    for (const QueuedFace& q : w.current) {
+    const std::size_t count = w.current.size();
+    for (std::size_t i = 0; i < count; ++i) {
+      Prefetch(mesh, w, i);
+      const QueuedFace& q = w.current[i];
       const Index t = FaceTet(q.face);
       if (!mesh.IsLive(t) || w.generation[t] != q.generation) {
         ++s.stale_entries;

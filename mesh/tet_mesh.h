@@ -129,6 +129,12 @@ class TetMesh {
   int Region(Index t) const { return region_[t]; }
   /// The four corner points of tet t.
   std::array<Eigen::Vector3d, 4> TetPoints(Index t) const;
+  /// A cache hint, for loops that know which tets come next: starts loading
+  /// tet t's vertices and adjacency. t must be a slot index.
+  void PrefetchTet(Index t) const {
+    __builtin_prefetch(&tets_[t]);
+    __builtin_prefetch(&adj_[t]);
+  }
 
   // --- adjacency -------------------------------------------------------
   /// Raw adjacency across face f of t: >= 0 a FaceRef, < 0 a boundary face.

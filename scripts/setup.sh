@@ -6,14 +6,15 @@ export DEBIAN_FRONTEND=noninteractive
 SUDO=""
 if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
 $SUDO apt-get update
-# clang (14 on Debian 12) builds the libFuzzer targets (scripts/fuzz.sh);
-# libclang-rt-14-dev holds libFuzzer and clang's sanitizer runtimes, which
-# clang only recommends.
+# clang (14 on Debian 12) builds the sanitizer suite and the libFuzzer
+# targets (scripts/test_sanitize.sh, scripts/fuzz.sh); libclang-rt-14-dev
+# holds libFuzzer and the sanitizer runtimes and libomp-14-dev clang's
+# OpenMP, which clang only recommends.
 $SUDO apt-get install -y --no-install-recommends \
   build-essential cmake ninja-build pkg-config \
   libeigen3-dev libceres-dev libboost-dev \
   catch2 libbenchmark-dev libcli11-dev nlohmann-json3-dev \
-  time chromium clang libclang-rt-14-dev
+  time chromium clang libclang-rt-14-dev libomp-14-dev
 # Only for scripts/results.sh (docs/RESULTS.md): Gmsh meshes the application
 # stand-ins of data/geo. CI does not need it.
 if [ "${TETOPT_SETUP_RESULTS:-0}" = 1 ]; then

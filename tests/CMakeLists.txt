@@ -24,4 +24,4 @@ add_subdirectory(apps)
 # Installs the build and compiles a consumer project against the package.
 add_test(NAME install:find_package_consumer
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/run_install_test.sh
-                 ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+                 ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${CMAKE_CXX_COMPILER})

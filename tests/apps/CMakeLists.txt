@@ -21,6 +21,10 @@ add_dependencies(test_cli_hex tetopt)
 add_test(NAME cli:memory_per_tet
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/memory_check.sh $<TARGET_FILE:tetopt>
                  ${CMAKE_CURRENT_BINARY_DIR}/memory_check)
+# AddressSanitizer's shadow memory and redzones make the figure meaningless.
+if(TETOPT_SANITIZE)
+  set_tests_properties(cli:memory_per_tet PROPERTIES DISABLED TRUE)
+endif()
 tetopt_add_test(test_cli_limits SOURCES test_cli_limits.cpp LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(test_cli_limits PRIVATE TETOPT_EXE="$<TARGET_FILE:tetopt>")
 add_dependencies(test_cli_limits tetopt)

@@ -4,12 +4,14 @@
 set -euo pipefail
 build_dir=$1
 source_dir=$2
+compiler=$3  # the build's compiler: a sanitized library needs its own runtime
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cmake --install "$build_dir" --prefix "$work/prefix" > "$work/install.log"
 test -x "$work/prefix/bin/tetopt"
 test -f "$work/prefix/include/tetopt/mesh/tet_mesh.h"
 cmake -S "$source_dir/tests/install/consumer" -B "$work/build" -G Ninja \
-  -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH="$work/prefix" > "$work/configure.log"
+  -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH="$work/prefix" \
+  -DCMAKE_CXX_COMPILER="$compiler" > "$work/configure.log"
 cmake --build "$work/build" > "$work/build.log"
 "$work/build/consumer"

@@ -155,6 +155,14 @@ void CheckInSphere(const std::array<Vec, 5>& p, Tally* t) {
     t->Fail("swap ab", p, -ref, tetopt::InSphere(b, a, c, d, e));
   if (tetopt::InSphere(a, c, b, d, e) != -ref)
     t->Fail("swap bc", p, -ref, tetopt::InSphere(a, c, b, d, e));
+  // The fan around segment ae (shared differences) gives each Orient3d sign.
+  const Vec* const fan[3] = {&b, &c, &d};
+  int signs[3];
+  tetopt::Orient3dFan(a, e, fan, signs);
+  for (int i = 0; i < 3; ++i) {
+    const int want = RefOrient3d({a, *fan[i], *fan[(i + 1) % 3], e});
+    if (signs[i] != want) t->Fail("Orient3dFan", p, want, signs[i]);
+  }
 }
 
 void CheckOrient2d(const std::array<Vec, 3>& p, Tally* t) {

@@ -11,6 +11,7 @@
 #include "minimax/minimize_max.h"
 #include "minimax/solver.h"
 #include "tests/minimax/classic_problems.h"
+#include "tests/minimax/problem_ref.h"
 
 namespace tetopt::minimax {
 namespace {
@@ -25,11 +26,12 @@ double MaxValue(const T& problem, const typename T::Vector& x) {
 TEMPLATE_LIST_TEST_CASE("Classic minimax problems reach the published optimum",
                         "[minimax][known_answer]", test::AllProblems) {
   const TestType problem;
+  const test::ProblemRef<TestType::kDim> ref(problem);
   for (SlopeSource slopes : {SlopeSource::kAnalytic, SlopeSource::kForwardDifference}) {
     Options options;
     options.slopes = slopes;
     typename TestType::Vector x = TestType::Start();
-    const Summary summary = Minimize(problem, x, options);
+    const Summary summary = Minimize(ref, x, options);
     const double error = std::abs(summary.final_value - TestType::kOptimum);
     std::cout << TestType::kName << " (" << ToString(slopes) << "): F = " << summary.final_value
               << ", |F - F*| = " << error << ", iterations = " << summary.iterations
@@ -73,7 +75,10 @@ TEMPLATE_LIST_TEST_CASE("Classic problems are solved in any units of f and x",
                         "[minimax][known_answer]", test::AllProblems) {
   for (double s : {1e-3, 1e3}) {
     for (double c : {1e-3, 1e3}) {
-      const Scaled<TestType> problem{TestType{}, s, c};
+      using Ref = test::ProblemRef<TestType::kDim>;
+      const TestType raw;
+      const Scaled<Ref> scaled{Ref(raw), s, c};
+      const Ref problem(scaled);
       typename TestType::Vector x = TestType::Start() / c;
       const Summary summary = Minimize(problem, x);
       const double optimum = s * TestType::kOptimum;

@@ -18,6 +18,7 @@
 #include "minimax/minimize_max.h"
 #include "minimax/solver.h"
 #include "tests/minimax/classic_problems.h"
+#include "tests/minimax/problem_ref.h"
 
 namespace {
 
@@ -56,10 +57,12 @@ namespace {
 template <typename T>
 long AllocationsOfWarmSolve(SlopeSource slopes, Summary* summary) {
   const T raw;
-  const MinimizeMax<T> problem(raw);
+  using Ref = test::ProblemRef<T::kDim>;
+  const Ref ref(raw);
+  const MinimizeMax<Ref> problem(ref);
   Options options;
   options.slopes = slopes;
-  Solver<MinimizeMax<T>> solver(options);
+  Solver<MinimizeMax<Ref>> solver(options);
   typename T::Vector x = T::Start();
   solver.Solve(problem, x);
   x = T::Start();
@@ -72,9 +75,10 @@ long AllocationsOfWarmSolve(SlopeSource slopes, Summary* summary) {
 
 TEST_CASE("The allocation counter sees allocations", "[minimax][allocation]") {
   const long before = g_new_calls.load();
-  int* p = new int(3);
+  // A direct call, not a new-expression, which clang may elide.
+  void* p = ::operator new(sizeof(int));
   const long counted = g_new_calls.load() - before;
-  delete p;
+  ::operator delete(p);
   CHECK(counted == 1);
 }
 

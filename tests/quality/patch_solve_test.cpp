@@ -38,7 +38,7 @@ TEST_CASE("patch solve: every criterion improves an off-center vertex",
   const std::vector<OppositeFace> faces = OctahedronStar();
   std::mt19937 rng(51);
   for (const Criterion c : kAllCriteria) {
-    const CriterionPatch patch(faces, CriterionMeasure(c), kOrient);
+    const CriterionPatch<decltype(kOrient)> patch(faces, CriterionMeasure(c), kOrient);
     for (int trial = 0; trial < 10; ++trial) {
       Vector3d x = 0.3 * test::RandomPoint(rng);
       const double before = patch.MinValue(x);
@@ -55,7 +55,7 @@ TEST_CASE("patch solve: every criterion improves an off-center vertex",
 TEST_CASE("patch solve: maxmin-angle recenters the octahedron vertex",
           "[quality][patch][solve]") {
   const std::vector<OppositeFace> faces = OctahedronStar();
-  const CriterionPatch patch(faces, CriterionMeasure(Criterion::kMaxMinAngle), kOrient);
+  const CriterionPatch<decltype(kOrient)> patch(faces, CriterionMeasure(Criterion::kMaxMinAngle), kOrient);
   Vector3d x(0.2, -0.1, 0.15);
   minimax::Maximize(patch, x);
   // By symmetry the optimum is the center, where the smallest angle is
