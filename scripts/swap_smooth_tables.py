@@ -106,6 +106,17 @@ def claim_a(r, kind):
             best, arg_min, best_min, arg_max, best_max, dominated_by)
 
 
+TABLE5 = [(s, m) for s in ("minmax", "insphere+minmax") for m in ("opt:maxmin-angle", "opt:maxmin-sine")]
+
+
+def claim_a_table5(r, kind):
+    """(a) restricted to the paper's Table 5: BEST against its three other pipelines."""
+    q = {p: r.quality(kind, p[0], p[1], 6) for p in TABLE5}
+    best = q[BEST]
+    return (all(best["min_dihedral"] >= x["min_dihedral"] for x in q.values()),
+            all(best["max_dihedral"] <= x["max_dihedral"] for x in q.values()))
+
+
 def pass_series(r, kind):
     smooth = PASS_TABLE[kind][1]
     return [r.quality(kind, "insphere+minmax", smooth, k) for k in range(7)]
@@ -169,15 +180,17 @@ def tables(r, paper):
 
 
 def seeds(paper):
-    print("| mesh | seed | (a) min | (a) max | best pipeline min / max | best min of all 12 | best max of all 12 | better in both | (b) pass-4 share min / max |")
-    print("|---|---:|---|---|---|---|---|---|---|")
+    print("| mesh | seed | (a) min | (a) max | (a) within Table 5: min / max | best pipeline min / max | best min of all 12 | best max of all 12 | better in both | (b) pass-4 share min / max |")
+    print("|---|---:|---|---|---|---|---|---|---|---|")
     for s in seed_range:
         with tempfile.TemporaryDirectory() as d:
             r = Runner(d, s)
             for kind in ("rand1", "rand2"):
                 ok_min, ok_max, best, am, bm, ax, bx, dom = claim_a(r, kind)
+                t5_min, t5_max = claim_a_table5(r, kind)
                 smin, smax = flattening(pass_series(r, kind))
                 print(f"| {kind} | {s} | {'holds' if ok_min else 'no'} | {'holds' if ok_max else 'no'} | "
+                      f"{'holds' if t5_min else 'no'} / {'holds' if t5_max else 'no'} | "
                       f"{best['min_dihedral']:.3g} / {best['max_dihedral']:.5g} | "
                       f"{bm['min_dihedral']:.3g} ({am[0]}, {am[1]}) | {bx['max_dihedral']:.5g} ({ax[0]}, {ax[1]}) | "
                       f"{', '.join(p[0] + ' ' + p[1] for p in dom) or 'none'} | {100 * smin:.0f}% / {100 * smax:.0f}% |", flush=True)
