@@ -21,7 +21,10 @@
 // double (its rounding error is 0: points sharing a coordinate, as on the
 // faces of a box, points on a grid, or points within a factor of two of each
 // other by Sterbenz's lemma), stage 2 multiplies those doubles out exactly,
-// which is short: at most 24 components for orient3d. Otherwise stage 3 uses
+// which is short: at most 24 components for orient3d. Orient3d first tries
+// a compensated (double-double) evaluation of those differences with a
+// certified bound (Orient3dCompensated), which decides all but the exactly
+// or very nearly coplanar sets. Otherwise stage 3 uses
 // the two-component differences. InSphere's stage 3 uses, in order: the
 // two-component differences with compressed intermediates and, if those grow
 // past fixed caps, the raw coordinates (5x5 lifted determinant, with stack
