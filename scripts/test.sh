@@ -7,7 +7,8 @@
 #     (scripts/test_sanitize.sh; TETOPT_SKIP_SANITIZE=1 skips it);
 #  4. fuzzes each reader for 60 s, two targets at a time (scripts/fuzz.sh;
 #     TETOPT_SKIP_FUZZ=1 skips it).
-# On a 2-core machine steps 2, 3 and 4 take about 6, 15 and 6 minutes.
+# On a 2-core machine steps 1-2, 3 and 4 took about 7, 12 and 6 minutes
+# (a clean clone with the packages already installed, 25.5 min in all).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 if [ "${TETOPT_SKIP_SETUP:-0}" != 1 ]; then bash scripts/setup.sh; fi

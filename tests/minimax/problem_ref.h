@@ -1,8 +1,10 @@
 // ProblemRef<N>: any minimax::Problem of dimension N behind plain function
 // pointers. The classic-problem tests solve all 17 problems through it, so
 // the solver is compiled once per dimension (8 times) instead of once per
-// problem type: those two files took 5 and 3 minutes to compile under the
-// sanitizers. The solver does not depend on how a problem's functions are
+// problem type. Under GCC with the sanitizers, known_answers_test.cpp went
+// from 305 s to 184 s to compile; no_allocation_test.cpp did not gain
+// (171 s before, 204 s after, both timed beside another compile). The
+// solver does not depend on how a problem's functions are
 // dispatched, so what the tests check is unchanged. The benchmarks keep the
 // concrete types.
 #pragma once
