@@ -43,6 +43,7 @@ struct ImproveArgs {
   std::string smooth;  ///< smoothing spec, e.g. "opt:maxmin-sine"; empty: no smoothing
   int passes = SmoothOptions{}.passes;
   std::string order = ToString(SmoothOptions{}.order);
+  std::string opt_start;  ///< "current", "laplacian" or empty (the element type's default)
   double min_pass_improvement = SmoothOptions{}.min_pass_improvement;
   double sharpness = SmoothCeresOptions{}.sharpness;
   std::string element;  ///< "tet", "hex" or empty (the file's type)
@@ -144,6 +145,8 @@ SmoothOptions ParseSmoothArgs(const ImproveArgs& a) {
                 "' in --smooth (lap, smartlap:<criterion>, opt:<criterion>, ceres:<criterion>)");
   if (!FromString(a.order, &o.order))
     throw Error("unknown order '" + a.order + "' in --order (mesh, worst-first)");
+  if (!a.opt_start.empty() && !FromString(a.opt_start, &o.opt_start))
+    throw Error("unknown start '" + a.opt_start + "' in --opt-start (current, laplacian)");
   if (a.passes < 0) throw Error("--passes must be >= 0");
   o.passes = a.passes;
   o.min_pass_improvement = a.min_pass_improvement;
@@ -171,7 +174,7 @@ void RunSmoothStage(SmoothOptions o, ImproveState& s) {
 void RunImproveHexes(HexMesh mesh, const ImproveArgs& a, StopCheck* stop) {
   if (!a.swap.empty()) throw Error(a.input + ": --swap works on tet meshes only; this is a hex mesh");
   if (a.threads < 0) throw Error("--threads must be >= 0");
-  RunImproveHex(std::move(mesh), {a.input, a.output, a.json, a.smooth, a.passes, a.order,
+  RunImproveHex(std::move(mesh), {a.input, a.output, a.json, a.smooth, a.passes, a.order, a.opt_start,
                                   a.min_pass_improvement, a.sharpness, ThreadCount(a), stop,
                                   a.on_interrupt == "save"});
 }
@@ -298,10 +301,14 @@ void RegisterImprove(CLI::App& app) {
   cmd->add_option("--smooth", args->smooth,
                   "Smooth after swapping: lap, smartlap:<criterion>, opt:<criterion> or ceres:<criterion>; "
                   "criteria: maxmin-angle, minmax-angle, maxmin-cosine, minmax-cosine, maxmin-sine, maxmin-aspect; "
-                  "hex meshes: maxmin-scaled-jacobian");
+                  "hex meshes: maxmin-scaled-jacobian, maxmin-inverse-condition");
   cmd->add_option("--passes", args->passes, "Smoothing passes (each visits every interior vertex once)")
       ->capture_default_str();
   cmd->add_option("--order", args->order, "Smoothing visit order: mesh or worst-first")->capture_default_str();
+  cmd->add_option("--opt-start", args->opt_start,
+                  "Start of each opt:<criterion> solve: current (the paper) or laplacian (the "
+                  "neighbours' mean when it is valid and raises the local minimum)")
+      ->default_str("current");
   cmd->add_option("--min-pass-improvement", args->min_pass_improvement,
                   "Stop smoothing when a pass raises the criterion's minimum by less than this "
                   "(criterion units, radians for angles; default: never)");

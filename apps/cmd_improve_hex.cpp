@@ -22,10 +22,12 @@ HexSmoothOptions ParseHexSmoothArgs(const HexImproveArgs& a) {
   HexSmoothOptions o;
   if (!FromString(a.smooth, &o.spec))
     throw Error("unknown hex smoother '" + a.smooth +
-                "' in --smooth (lap, smartlap:maxmin-scaled-jacobian, opt:maxmin-scaled-jacobian, "
-                "ceres:maxmin-scaled-jacobian)");
+                "' in --smooth (lap, smartlap:<criterion>, opt:<criterion>, ceres:<criterion>; hex "
+                "criteria: maxmin-scaled-jacobian, maxmin-inverse-condition)");
   if (!FromString(a.order, &o.order))
     throw Error("unknown order '" + a.order + "' in --order (mesh, worst-first)");
+  if (!a.opt_start.empty() && !FromString(a.opt_start, &o.opt_start))
+    throw Error("unknown start '" + a.opt_start + "' in --opt-start (current, laplacian)");
   if (a.passes < 0) throw Error("--passes must be >= 0");
   o.passes = a.passes;
   o.min_pass_improvement = a.min_pass_improvement;

@@ -16,6 +16,7 @@ struct HexImproveArgs {
   std::string smooth;  ///< smoothing spec, e.g. "opt:maxmin-scaled-jacobian"; empty: none
   int passes = 6;
   std::string order;
+  std::string opt_start;  ///< empty: HexSmoothOptions' default
   double min_pass_improvement = 0.0;
   double sharpness = 0.0;
   int threads = 1;             ///< smoothing threads (>= 1: the coloured schedule, as for tets)

@@ -63,6 +63,7 @@ Json ReportJson(const Options& options, const Summary& s) {
   j["spec"] = ToString(options.spec);
   j["passes_requested"] = options.passes;
   j["order"] = ToString(options.order);
+  if (options.spec.method == SmoothMethod::kOptimize) j["opt_start"] = ToString(options.opt_start);
   j["threads"] = options.threads;
   j["colours"] = s.colours;
   if (std::isfinite(options.min_pass_improvement))

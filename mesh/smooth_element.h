@@ -4,7 +4,7 @@
 //
 //                 TetElement                        HexElement
 //   mesh          TetMesh                           HexMesh
-//   criterion     quality::Criterion (6 named)      quality::HexCriterion
+//   criterion     quality::Criterion (6 named)      quality::HexCriterion (2)
 //   patch         VertexPatch: the faces opposite   HexVertexPatch: the hexes
 //                 the vertex, each tet's functions  around it, the 4 corners
 //                                                   that move with it
@@ -17,6 +17,7 @@
 // the summary are shared.
 #pragma once
 
+#include <algorithm>
 #include <span>
 
 #include "mesh/fixed_hex_floor.h"
@@ -75,14 +76,19 @@ struct HexElement {
                                       const VertexIncidence& incidence, Index v) {
     return gather.Hexes(mesh, incidence, v);
   }
-  static Patch MakePatch(std::span<const Cell> cells, Criterion, SmoothOrient orient) {
-    return Patch(cells, orient);
+  static Patch MakePatch(std::span<const Cell> cells, Criterion criterion, SmoothOrient orient) {
+    return Patch(cells, orient, criterion);
   }
   static Index NumCellSlots(const Mesh& mesh) { return mesh.NumHexes(); }
   static bool IsLive(const Mesh&, Index) { return true; }
   static std::span<const Index> CellVertices(const Mesh& mesh, Index h) { return mesh.HexVertices(h); }
-  /// The smallest corner scaled Jacobian of hex h.
-  static double CellQuality(const Mesh& mesh, Index h, Criterion) { return HexMinScaledJacobian(mesh, h); }
+  /// The smallest corner value of the criterion on hex h.
+  static double CellQuality(const Mesh& mesh, Index h, Criterion criterion) {
+    if (criterion == Criterion::kMaxMinScaledJacobian) return HexMinScaledJacobian(mesh, h);
+    double values[8];
+    quality::HexCornerInverseConditions(mesh.HexPoints(h), values);
+    return *std::min_element(values, values + 8);
+  }
   static Floor ComputeFloor(const Mesh& mesh, std::span<const char> boundary) {
     return ComputeFixedHexFloor(mesh, boundary);
   }

@@ -19,13 +19,7 @@ class LaplacianSmoother final : public BasicVertexSmoother<E> {
 
  private:
   bool Propose(Index v, const typename E::Patch&, typename Base::Proposal* proposal) override {
-    const std::span<const Index> neighbours =
-        this->gather().Neighbours(this->mesh(), this->topology().incidence, v);
-    if (neighbours.empty()) return false;
-    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-    for (const Index w : neighbours) sum += this->mesh().Point(w);
-    proposal->x = sum / static_cast<double>(neighbours.size());
-    return true;
+    return this->NeighbourMean(v, &proposal->x);
   }
 };
 

@@ -78,6 +78,8 @@ struct BasicSmoothOptions {
   /// tets already break the margin is held to exact positivity only. 0
   /// accepts every exactly positive tet; otherwise use at least 1e-13.
   double flat_tolerance = 1e-8;
+  /// Start of each opt:<criterion> solve.
+  OptStart opt_start = OptStart::kCurrent;
   /// Options of the active-set minimax solver (opt:<criterion>).
   minimax::Options solver = SmoothSolverDefaults();
   /// Options of the Ceres baseline (ceres:<criterion>).

@@ -72,4 +72,22 @@ bool FromString(std::string_view name, SmoothOrder* order) {
   return false;
 }
 
+const char* ToString(OptStart start) {
+  switch (start) {
+    case OptStart::kCurrent: return "current";
+    case OptStart::kLaplacian: return "laplacian";
+  }
+  return "unknown";
+}
+
+bool FromString(std::string_view name, OptStart* start) {
+  for (OptStart s : {OptStart::kCurrent, OptStart::kLaplacian}) {
+    if (name == ToString(s)) {
+      *start = s;
+      return true;
+    }
+  }
+  return false;
+}
+
 }  // namespace tetopt

@@ -80,4 +80,16 @@ const char* ToString(SmoothOrder order);
 /// Parses a name written by ToString; false (and *order unchanged) otherwise.
 bool FromString(std::string_view name, SmoothOrder* order);
 
+/// Where optimization-based smoothing (opt:<criterion>) starts each local solve.
+enum class OptStart {
+  kCurrent,    ///< the vertex's current position (the paper)
+  kLaplacian,  ///< the mean of the edge neighbours if it is valid and raises the local
+               ///< minimum, otherwise the current position
+};
+
+/// Stable name: "current" or "laplacian".
+const char* ToString(OptStart start);
+/// Parses a name written by ToString; false (and *start unchanged) otherwise.
+bool FromString(std::string_view name, OptStart* start);
+
 }  // namespace tetopt

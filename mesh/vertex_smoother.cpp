@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <span>
 
 namespace tetopt {
 
@@ -66,6 +67,16 @@ typename E::Patch BasicVertexSmoother<E>::PatchOf(Index v) {
   const Patch with_margin = E::MakePatch(cells, spec_.criterion, orient_);
   if (orient_.tolerance == 0.0 || with_margin.IsFeasible(mesh_.Point(v))) return with_margin;
   return E::MakePatch(cells, spec_.criterion, SmoothOrient{0.0});
+}
+
+template <typename E>
+bool BasicVertexSmoother<E>::NeighbourMean(Index v, Eigen::Vector3d* mean) {
+  const std::span<const Index> neighbours = gather_.Neighbours(mesh_, topology_.incidence, v);
+  if (neighbours.empty()) return false;
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (const Index w : neighbours) sum += mesh_.Point(w);
+  *mean = sum / static_cast<double>(neighbours.size());
+  return true;
 }
 
 template <typename E>

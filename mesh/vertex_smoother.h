@@ -143,6 +143,9 @@ class BasicVertexSmoother {
   /// when there is no candidate (e.g. the solver took no step).
   virtual bool Propose(Index v, const Patch& patch, Proposal* proposal) = 0;
 
+  /// The mean of v's edge neighbours (eq. 1 of the paper); false if v has none.
+  bool NeighbourMean(Index v, Eigen::Vector3d* mean);
+
   const Mesh& mesh() const { return mesh_; }
   const SmoothTopology& topology() const { return topology_; }
   VertexPatchGather& gather() { return gather_; }

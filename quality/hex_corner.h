@@ -106,8 +106,32 @@ struct CornerCondition {
   }
 };
 
+/// The inverse corner condition number 1 / CornerCondition, in [0, 1]: 1
+/// for a cube corner, 0 for J <= 0. Unlike the scaled Jacobian it falls as
+/// one edge shrinks relative to the others, so maximizing its minimum keeps
+/// edges from collapsing (a 1 x 1 x eps box scores about 2.12 eps).
+struct CornerInverseCondition {
+  static double Value(const Eigen::Vector3d& e0, const Eigen::Vector3d& e1,
+                      const Eigen::Vector3d& e2) {
+    Eigen::Vector3d d[3];
+    return ValueAndPartials(e0, e1, e2, d);
+  }
+  static double ValueAndPartials(const Eigen::Vector3d& e0, const Eigen::Vector3d& e1,
+                                 const Eigen::Vector3d& e2, Eigen::Vector3d* d) {
+    const double condition = CornerCondition::ValueAndPartials(e0, e1, e2, d);
+    if (condition == std::numeric_limits<double>::max()) return 0.0;
+    const double inverse = 1.0 / condition;
+    const double scale = -inverse * inverse;
+    d[0] *= scale;
+    d[1] *= scale;
+    d[2] *= scale;
+    return inverse;
+  }
+};
+
 /// Writes F(e_0, e_1, e_2) of each of the 8 corners to values, where F is
-/// one of CornerJacobian, CornerScaledJacobian, CornerCondition.
+/// one of CornerJacobian, CornerScaledJacobian, CornerCondition,
+/// CornerInverseCondition.
 template <typename F>
 inline void HexCornerValues(const Hex& hex, double* values) {
   for (int k = 0; k < 8; ++k) {
@@ -173,6 +197,17 @@ inline void HexCornerConditions(const Hex& hex, double* values) {
 inline void HexCornerConditionsAndGradients(const Hex& hex, int free_corner, double* values,
                                             Eigen::Vector3d* gradients) {
   HexCornerValuesAndGradients<CornerCondition>(hex, free_corner, values, gradients);
+}
+
+/// The 8 inverse corner condition numbers (unitless, 1 for a cube, 0 when inverted).
+inline void HexCornerInverseConditions(const Hex& hex, double* values) {
+  HexCornerValues<CornerInverseCondition>(hex, values);
+}
+/// The 8 inverse corner condition numbers and their gradients (1 / length)
+/// with respect to free_corner.
+inline void HexCornerInverseConditionsAndGradients(const Hex& hex, int free_corner, double* values,
+                                                   Eigen::Vector3d* gradients) {
+  HexCornerValuesAndGradients<CornerInverseCondition>(hex, free_corner, values, gradients);
 }
 
 }  // namespace tetopt::quality

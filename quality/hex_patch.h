@@ -1,6 +1,7 @@
 // The minimax problem of one free hex-mesh vertex: maximize the minimum
-// corner scaled Jacobian (criterion "maxmin-scaled-jacobian") over the hexes
-// that share it. It satisfies minimax::Problem with kDim = 3.
+// corner quality (the scaled Jacobian or the inverse condition number, by
+// HexCriterion) over the hexes that share it. It satisfies minimax::Problem
+// with kDim = 3.
 #pragma once
 
 #include <algorithm>
@@ -13,6 +14,7 @@
 #include "minimax/problem.h"
 #include "quality/concepts.h"
 #include "quality/hex_corner.h"
+#include "quality/hex_criterion.h"
 
 namespace tetopt::quality {
 
@@ -23,8 +25,8 @@ struct HexAroundVertex {
   int free_corner = 0;  ///< which corner (0..7, VTK order) is the free vertex
 };
 
-/// A hex vertex patch. Only the four corners of each hex whose scaled
-/// Jacobian depends on the free vertex are functions: function 4 h + j of
+/// A hex vertex patch. Only the four corners of each hex whose quality
+/// depends on the free vertex are functions: function 4 h + j of
 /// hex h is the free corner's value for j = 0 and the value at neighbor
 /// kHexCornerNeighbors[free_corner][j - 1] for j = 1..3. The other four
 /// corners cannot change and are left out.
@@ -41,8 +43,9 @@ class HexVertexPatch {
   /// `orient(a, b, c, d)` must return the exact sign of
   /// dot(cross(b - a, c - a), d - a) (see OrientPredicate); the feasibility
   /// test applies it to each dependent corner and its three neighbors.
-  HexVertexPatch(std::span<const HexAroundVertex> hexes, O orient)
-      : hexes_(hexes), orient_(std::move(orient)) {}
+  HexVertexPatch(std::span<const HexAroundVertex> hexes, O orient,
+                 HexCriterion criterion = HexCriterion::kMaxMinScaledJacobian)
+      : hexes_(hexes), orient_(std::move(orient)), criterion_(criterion) {}
 
   int NumHexes() const { return static_cast<int>(hexes_.size()); }
   int NumFunctions() const { return kValuesPerHex * NumHexes(); }
@@ -52,7 +55,7 @@ class HexVertexPatch {
       for (int j = 0; j < kValuesPerHex; ++j) {
         Vector e[3];
         CornerEdges(hex, x, j, e);
-        *f++ = CornerScaledJacobian::Value(e[0], e[1], e[2]);
+        *f++ = CornerValue(e);
       }
     }
   }
@@ -63,7 +66,7 @@ class HexVertexPatch {
       const int j = which[k] % kValuesPerHex;
       Vector e[3], d[3];
       const int slot = CornerEdges(hex, x, j, e);
-      CornerScaledJacobian::ValueAndPartials(e[0], e[1], e[2], d);
+      CornerValueAndPartials(e, d);
       g[k] = slot < 0 ? Vector(-(d[0] + d[1] + d[2])) : d[slot];
     }
   }
@@ -84,7 +87,7 @@ class HexVertexPatch {
     return true;
   }
 
-  /// The minimum scaled Jacobian over the dependent corners at x
+  /// The minimum corner quality over the dependent corners at x
   /// (+infinity for an empty patch).
   double MinValue(const Vector& x) const {
     double result = std::numeric_limits<double>::infinity();
@@ -92,13 +95,24 @@ class HexVertexPatch {
       for (int j = 0; j < kValuesPerHex; ++j) {
         Vector e[3];
         CornerEdges(hex, x, j, e);
-        result = std::min(result, CornerScaledJacobian::Value(e[0], e[1], e[2]));
+        result = std::min(result, CornerValue(e));
       }
     }
     return result;
   }
 
  private:
+  double CornerValue(const Vector* e) const {
+    return criterion_ == HexCriterion::kMaxMinScaledJacobian
+               ? CornerScaledJacobian::Value(e[0], e[1], e[2])
+               : CornerInverseCondition::Value(e[0], e[1], e[2]);
+  }
+  double CornerValueAndPartials(const Vector* e, Vector* d) const {
+    return criterion_ == HexCriterion::kMaxMinScaledJacobian
+               ? CornerScaledJacobian::ValueAndPartials(e[0], e[1], e[2], d)
+               : CornerInverseCondition::ValueAndPartials(e[0], e[1], e[2], d);
+  }
+
   static int DependentCorner(const HexAroundVertex& hex, int j) {
     return j == 0 ? hex.free_corner : kHexCornerNeighbors[hex.free_corner][j - 1];
   }
@@ -124,6 +138,7 @@ class HexVertexPatch {
 
   std::span<const HexAroundVertex> hexes_;
   O orient_;
+  HexCriterion criterion_;
 };
 
 static_assert(minimax::Problem<HexVertexPatch<detail::OrientArchetype>>);

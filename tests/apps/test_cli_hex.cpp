@@ -68,6 +68,15 @@ TEST_CASE("generate hexgrid, quality and improve a hex mesh") {
   Run q2 = Tetopt("quality " + out + " --json");
   REQUIRE(q2.status == 0);
   CHECK(Json::parse(q2.out)["min_scaled_jacobian"] == report["after"]["min_scaled_jacobian"]);
+
+  Run c = Tetopt("improve " + grid + " -o " + out +
+                 " --smooth opt:maxmin-inverse-condition --opt-start laplacian --passes 2 --json -");
+  REQUIRE(c.status == 0);
+  const Json condition = Json::parse(c.out);
+  CHECK(condition["smooth"]["spec"] == "opt:maxmin-inverse-condition");
+  CHECK(condition["smooth"]["opt_start"] == "laplacian");
+  CHECK(condition["after"]["inverted"] == 0);
+  CHECK(condition["after"]["min_scaled_jacobian"].get<double>() > before["min_scaled_jacobian"].get<double>());
 }
 
 // The hex path honours the same limits and Ctrl-C policy as the tet path.
@@ -112,6 +121,7 @@ TEST_CASE("hex command errors are one line with exit status 2") {
   const std::string out = (Scratch() / "never.mesh").string();
   for (const std::string& args :
        {"improve " + grid + " -o " + out + " --smooth opt:maxmin-sine",
+        "improve " + grid + " -o " + out + " --smooth opt:maxmin-scaled-jacobian --opt-start mean",
         "improve " + grid + " -o " + out + " --swap insphere",
         "improve " + Bad("medit_hex_inverted.mesh") + " -o " + out + " --smooth lap",
         "improve " + Bad("medit_hexahedra.mesh") + " -o " + out + " --smooth lap",

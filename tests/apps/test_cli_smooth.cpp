@@ -57,6 +57,7 @@ TEST_CASE("improve --smooth writes the smoothing report and keeps stdout clean")
   const Json& s = report["smooth"];
   CHECK(s["spec"] == "opt:maxmin-sine");
   CHECK(s["passes_requested"] == 3);
+  CHECK(s["opt_start"] == "current");
 
   const Run q = Tetopt("quality --json " + mesh);
   REQUIRE(q.status == 0);
@@ -98,6 +99,7 @@ TEST_CASE("improve --smooth rejects bad specs with a one-line error") {
   REQUIRE(Tetopt("generate rand1 --points 200 -o " + mesh).status == 0);
   for (const char* bad : {"--smooth opt", "--smooth lap:maxmin-angle", "--smooth opt:bogus",
                           "--smooth opt:maxmin-sine --order sideways",
+                          "--smooth opt:maxmin-sine --opt-start centroid",
                           "--smooth opt:maxmin-sine --passes -1",
                           "--smooth opt:maxmin-sine --threads -1"}) {
     const fs::path out = dir / "never.mesh";

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <set>
 #include <string>
 
@@ -232,30 +233,52 @@ HexMesh PerturbedGrid(int n, double perturb, std::uint64_t seed) {
   return GenerateHexGrid(o);
 }
 
-/// Smallest corner scaled Jacobian over the hexes around v.
-double StarMinimum(const HexMesh& m, Index v) {
+/// Smallest corner value of the criterion over the hexes around v.
+double StarMinimum(const HexMesh& m, Index v, quality::HexCriterion criterion) {
   double s = 1.0;
-  for (const Index h : m.Incidence().Of(v)) s = std::min(s, HexMinScaledJacobian(m, h));
+  for (const Index h : m.Incidence().Of(v)) s = std::min(s, HexElement::CellQuality(m, h, criterion));
   return s;
+}
+
+/// The shortest hex edge of the mesh.
+double ShortestEdge(const HexMesh& m) {
+  static constexpr int kEdges[12][2] = {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {4, 5}, {5, 6},
+                                        {6, 7}, {7, 4}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
+  double shortest = std::numeric_limits<double>::infinity();
+  for (Index h = 0; h < m.NumHexes(); ++h) {
+    const auto v = m.HexVertices(h);
+    for (const auto& e : kEdges) shortest = std::min(shortest, (m.Point(v[e[0]]) - m.Point(v[e[1]])).norm());
+  }
+  return shortest;
 }
 
 }  // namespace
 
 TEST_CASE("every accepted hex move keeps corners positive and raises the local minimum") {
-  for (const char* spec_text : {"lap", "smartlap:maxmin-scaled-jacobian", "opt:maxmin-scaled-jacobian",
-                                "ceres:maxmin-scaled-jacobian"}) {
-    INFO(spec_text);
+  struct Case {
+    const char* spec;
+    OptStart start;
+  };
+  for (const Case c : {Case{"lap", OptStart::kCurrent}, Case{"smartlap:maxmin-scaled-jacobian", OptStart::kCurrent},
+                       Case{"opt:maxmin-scaled-jacobian", OptStart::kCurrent},
+                       Case{"opt:maxmin-scaled-jacobian", OptStart::kLaplacian},
+                       Case{"ceres:maxmin-scaled-jacobian", OptStart::kCurrent},
+                       Case{"smartlap:maxmin-inverse-condition", OptStart::kCurrent},
+                       Case{"opt:maxmin-inverse-condition", OptStart::kCurrent},
+                       Case{"ceres:maxmin-inverse-condition", OptStart::kCurrent}}) {
+    INFO(c.spec << " from " << ToString(c.start));
     HexMesh mesh = PerturbedGrid(5, 0.4, 2);
     const std::vector<Eigen::Vector3d> start = mesh.Points();
     HexSmoothOptions options;
-    REQUIRE(FromString(spec_text, &options.spec));
+    REQUIRE(FromString(c.spec, &options.spec));
+    options.opt_start = c.start;
     const SmoothTopology topology = SmoothTopology::Build(mesh);
     const auto smoother = MakeVertexSmoother(options, mesh, topology);
     std::int64_t applied = 0;
     for (int pass = 0; pass < 2; ++pass) {
       for (Index v = 0; v < mesh.NumVertices(); ++v) {
         const double before = smoother->LocalMinimum(v);
-        const double star_before = StarMinimum(mesh, v);
+        const double star_before = StarMinimum(mesh, v, options.spec.criterion);
         const MoveResult r = smoother->Move(v);
         if (topology.boundary[v]) CHECK(r == MoveResult::kConstrained);
         if (r != MoveResult::kApplied) continue;
@@ -263,7 +286,7 @@ TEST_CASE("every accepted hex move keeps corners positive and raises the local m
         for (const Index h : mesh.Incidence().Of(v)) REQUIRE(AllCornersPositive(mesh, h));
         if (options.spec.RequiresImprovement()) {
           CHECK(smoother->LocalMinimum(v) > before);
-          CHECK(StarMinimum(mesh, v) >= star_before);
+          CHECK(StarMinimum(mesh, v, options.spec.criterion) >= star_before);
         }
       }
     }
@@ -277,11 +300,18 @@ TEST_CASE("every accepted hex move keeps corners positive and raises the local m
 // On a grid whose boundary lies on the regular grid, the Laplacian fixed
 // point is the regular grid itself (scaled Jacobian 1), so guarded lap beats
 // every local maxmin smoother here; docs/HEX.md has the numbers. The test
-// pins both facts: lap recovers the grid, opt and smartlap raise the minimum
-// without inverting anything and never lower it from pass to pass.
+// pins the facts: lap recovers the grid; opt raises the minimum without
+// inverting anything and never lowers it from pass to pass; the scaled
+// Jacobian, blind to edge length, lets opt collapse edges, and the inverse
+// condition number does not.
 TEST_CASE("hex smoothers on a perturbed grid: lap recovers the grid, opt and smartlap raise the minimum") {
   const HexMesh initial = PerturbedGrid(8, 0.4, 1);
   const double initial_min = ComputeQualityReport(initial).min_scaled_jacobian;
+  const double h = 1.0 / 8;
+  struct Result {
+    double min_scaled_jacobian;
+    double shortest_edge;  ///< in units of the grid spacing h
+  };
   auto run = [&](const char* spec) {
     HexMesh m = initial;
     HexSmoothOptions o;
@@ -293,20 +323,31 @@ TEST_CASE("hex smoothers on a perturbed grid: lap recovers the grid, opt and sma
     CHECK(s.interior_vertices == 7 * 7 * 7);
     for (std::size_t p = 1; p < s.passes.size() && o.spec.RequiresImprovement(); ++p)
       CHECK(s.passes[p].criterion_minimum >= s.passes[p - 1].criterion_minimum);
-    return s.after.min_scaled_jacobian;
+    return Result{s.after.min_scaled_jacobian, ShortestEdge(m) / h};
   };
-  const double lap = run("lap");
-  const double smartlap = run("smartlap:maxmin-scaled-jacobian");
-  const double opt = run("opt:maxmin-scaled-jacobian");
-  CHECK(lap > 0.99);
-  CHECK(opt > initial_min + 0.2);
-  CHECK(smartlap > initial_min + 0.2);
+  const Result lap = run("lap");
+  const Result smartlap = run("smartlap:maxmin-scaled-jacobian");
+  const Result opt = run("opt:maxmin-scaled-jacobian");
+  const Result opt_condition = run("opt:maxmin-inverse-condition");
+  INFO("initial " << initial_min << ", shortest edge " << ShortestEdge(initial) / h);
+  INFO("opt:maxmin-scaled-jacobian " << opt.min_scaled_jacobian << ", shortest edge " << opt.shortest_edge);
+  INFO("opt:maxmin-inverse-condition " << opt_condition.min_scaled_jacobian << ", shortest edge "
+                                       << opt_condition.shortest_edge);
+  CHECK(lap.min_scaled_jacobian > 0.99);
+  CHECK(opt.min_scaled_jacobian > initial_min + 0.2);
+  CHECK(smartlap.min_scaled_jacobian > initial_min + 0.2);
+  CHECK(opt.shortest_edge < 0.01);
+  CHECK(opt_condition.shortest_edge > 0.3);
+  CHECK(opt_condition.min_scaled_jacobian > initial_min + 0.2);
 }
 
 TEST_CASE("hex smoothing specs parse only the hex criterion") {
   HexSmoothSpec spec;
   CHECK(FromString("opt:maxmin-scaled-jacobian", &spec));
   CHECK(ToString(spec) == "opt:maxmin-scaled-jacobian");
+  CHECK(FromString("smartlap:maxmin-inverse-condition", &spec));
+  CHECK(spec.criterion == quality::HexCriterion::kMaxMinInverseCondition);
+  CHECK(ToString(spec) == "smartlap:maxmin-inverse-condition");
   CHECK(FromString("lap", &spec));
   CHECK(ToString(spec) == "lap");
   CHECK_FALSE(FromString("opt:maxmin-sine", &spec));

@@ -190,6 +190,14 @@ TEST_CASE("smooth specs, orders and results round-trip through their names") {
   SmoothOrder order = SmoothOrder::kWorstFirst;
   CHECK_FALSE(FromString("worst", &order));
   CHECK(order == SmoothOrder::kWorstFirst);
+  for (OptStart st : {OptStart::kCurrent, OptStart::kLaplacian}) {
+    OptStart back = st == OptStart::kCurrent ? OptStart::kLaplacian : OptStart::kCurrent;
+    REQUIRE(FromString(ToString(st), &back));
+    CHECK(back == st);
+  }
+  OptStart start = OptStart::kLaplacian;
+  CHECK_FALSE(FromString("lap", &start));
+  CHECK(start == OptStart::kLaplacian);
 }
 
 TEST_CASE("the smoothing orientation test refuses tets too flat to evaluate") {
@@ -368,6 +376,47 @@ TEST_CASE("invariants after every move: optimization, angle and cosine criteria,
 TEST_CASE("invariants after every move: optimization, other criteria, rand2") {
   CheckCriteria(SmoothMethod::kOptimize, RandomMeshKind::kRand2, 1,
                 {Criterion::kMinMaxCosine, Criterion::kMaxMinSine, Criterion::kMaxMinAspect});
+}
+
+TEST_CASE("invariants after every move: optimization from the Laplacian point, rand1 and rand2") {
+  for (const RandomMeshKind kind : {RandomMeshKind::kRand1, RandomMeshKind::kRand2}) {
+    for (const Criterion c : {Criterion::kMaxMinSine, Criterion::kMinMaxAngle}) {
+      TetMesh mesh = RandomMesh(kind);
+      SmoothOptions o;
+      o.spec = Spec(SmoothMethod::kOptimize, c);
+      o.opt_start = OptStart::kLaplacian;
+      INFO(ToString(o.spec) << " from the Laplacian point on " << ToString(kind));
+      CHECK(CheckInvariantsOnePass(mesh, o, 1).Accepted() > 0);
+    }
+  }
+}
+
+// The Laplacian point is taken as the start exactly when smart Laplacian
+// would accept it, and the solve never loses what it gave: from the same
+// mesh, each vertex's opt move ends at least as high as smart Laplacian's.
+TEST_CASE("optimization from the Laplacian point does at least as well as smart Laplacian") {
+  TetMesh opt_mesh = RandomMesh(RandomMeshKind::kRand1);
+  TetMesh lap_mesh = opt_mesh;
+  SmoothOptions opt_options;
+  opt_options.spec = Spec(SmoothMethod::kOptimize, Criterion::kMaxMinSine);
+  opt_options.opt_start = OptStart::kLaplacian;
+  SmoothOptions lap_options;
+  lap_options.spec = Spec(SmoothMethod::kSmartLaplacian, Criterion::kMaxMinSine);
+  const SmoothTopology topology = SmoothTopology::Build(opt_mesh);
+  const auto opt = MakeVertexSmoother(opt_options, opt_mesh, topology);
+  const auto lap = MakeVertexSmoother(lap_options, lap_mesh, topology);
+  Index compared = 0, worse = 0;
+  for (Index v = 0; v < opt_mesh.NumVertices(); ++v) {
+    const Vector3d original = opt_mesh.Point(v);
+    if (lap->Move(v) != MoveResult::kApplied) continue;
+    REQUIRE(opt->Move(v) == MoveResult::kApplied);
+    ++compared;
+    if (opt->LocalMinimum(v) < lap->LocalMinimum(v)) ++worse;
+    opt_mesh.SetPoint(v, original);
+    lap_mesh.SetPoint(v, original);
+  }
+  CHECK(compared > 100);
+  CHECK(worse == 0);
 }
 
 TEST_CASE("invariants after every move: Ceres, every criterion, rand1") {

@@ -39,14 +39,16 @@ Hex PerturbedCube(std::mt19937& rng, double amount) {
 
 TEST_CASE("hex: the unit cube is perfect at every corner", "[quality][hex]") {
   const Hex cube = Box(Vector3d::Zero(), 1, 1, 1);
-  double jac[8], scaled[8], cond[8];
+  double jac[8], scaled[8], cond[8], inverse[8];
   HexCornerJacobians(cube, jac);
   HexCornerScaledJacobians(cube, scaled);
   HexCornerConditions(cube, cond);
+  HexCornerInverseConditions(cube, inverse);
   for (int k = 0; k < 8; ++k) {
     CHECK(jac[k] == Approx(1.0).epsilon(1e-15));
     CHECK(scaled[k] == Approx(1.0).epsilon(1e-15));
     CHECK(cond[k] == Approx(1.0).epsilon(1e-15));
+    CHECK(inverse[k] == Approx(1.0).epsilon(1e-15));
   }
 }
 
@@ -63,6 +65,17 @@ TEST_CASE("hex: known answers for a box and a sheared hex", "[quality][hex]") {
     CHECK(scaled[k] == Approx(1.0).epsilon(1e-14));
     CHECK(cond[k] == Approx(expected_cond).epsilon(1e-14));
   }
+  // A flat box: the scaled Jacobian stays 1, the inverse condition number
+  // is 3 eps / sqrt((2 + eps^2)(1 + 2 eps^2)).
+  const double eps = 1e-3;
+  const Hex flat = Box(Vector3d::Zero(), 1, 1, eps);
+  double inverse[8];
+  HexCornerScaledJacobians(flat, scaled);
+  HexCornerInverseConditions(flat, inverse);
+  for (int k = 0; k < 8; ++k) {
+    CHECK(scaled[k] == Approx(1.0).epsilon(1e-14));
+    CHECK(inverse[k] == Approx(3 * eps / std::sqrt((2 + eps * eps) * (1 + 2 * eps * eps))).epsilon(1e-14));
+  }
   // Shift the top face by (1, 0, 0) over a unit cube: the vertical edges make
   // 45 degrees with the bottom, so every corner has scaled Jacobian 1/sqrt 2.
   Hex sheared = Box(Vector3d::Zero(), 1, 1, 1);
@@ -78,13 +91,15 @@ TEST_CASE("hex: known answers for a box and a sheared hex", "[quality][hex]") {
 TEST_CASE("hex: an inverted corner", "[quality][hex]") {
   Hex hex = Box(Vector3d::Zero(), 1, 1, 1);
   hex[6] = Vector3d(0.2, 0.2, 0.2);  // pulled through the cube's center
-  double jac[8], scaled[8], cond[8];
+  double jac[8], scaled[8], cond[8], inverse[8];
   HexCornerJacobians(hex, jac);
   HexCornerScaledJacobians(hex, scaled);
   HexCornerConditions(hex, cond);
+  HexCornerInverseConditions(hex, inverse);
   CHECK(jac[6] < 0.0);
   CHECK(scaled[6] < 0.0);
   CHECK(cond[6] == std::numeric_limits<double>::max());
+  CHECK(inverse[6] == 0.0);
   CHECK(jac[0] == Approx(1.0));  // corner 0 does not touch corner 6
 }
 
@@ -113,7 +128,7 @@ double HexGradientRatio(const Hex& hex, int free_corner, const F& values,
 
 TEST_CASE("hex: corner gradients match finite differences", "[quality][hex][gradient]") {
   std::mt19937 rng(41);
-  double worst_j = 0, worst_s = 0, worst_c = 0;
+  double worst_j = 0, worst_s = 0, worst_c = 0, worst_i = 0;
   for (int i = 0; i < 200; ++i) {
     const Hex hex = PerturbedCube(rng, 0.2);
     const int free_corner = i % 8;
@@ -123,11 +138,15 @@ TEST_CASE("hex: corner gradients match finite differences", "[quality][hex][grad
                                                       HexCornerScaledJacobiansAndGradients));
     worst_c = std::max(worst_c, HexGradientRatio(hex, free_corner, HexCornerConditions,
                                                       HexCornerConditionsAndGradients));
+    worst_i = std::max(worst_i, HexGradientRatio(hex, free_corner, HexCornerInverseConditions,
+                                                 HexCornerInverseConditionsAndGradients));
   }
-  INFO("worst error / tolerance: jacobian " << worst_j << ", scaled " << worst_s << ", condition " << worst_c);
+  INFO("worst error / tolerance: jacobian " << worst_j << ", scaled " << worst_s << ", condition " << worst_c
+                                            << ", inverse condition " << worst_i);
   CHECK(worst_j <= 1.0);
   CHECK(worst_s <= 1.0);
   CHECK(worst_c <= 1.0);
+  CHECK(worst_i <= 1.0);
 }
 
 /// The eight unit cubes around the origin, each with the origin as its free
@@ -148,7 +167,13 @@ std::vector<HexAroundVertex> CubeBlock() {
 TEST_CASE("hex patch: values, gradients and feasibility", "[quality][hex][patch]") {
   const std::vector<HexAroundVertex> hexes = CubeBlock();
   for (const HexAroundVertex& h : hexes) REQUIRE(h.free_corner >= 0);
-  const HexVertexPatch patch(std::span<const HexAroundVertex>(hexes), kOrient);
+  const HexCriterion criterion =
+      GENERATE(HexCriterion::kMaxMinScaledJacobian, HexCriterion::kMaxMinInverseCondition);
+  INFO(ToString(criterion));
+  const auto corner_values = criterion == HexCriterion::kMaxMinScaledJacobian
+                                 ? HexCornerScaledJacobiansAndGradients
+                                 : HexCornerInverseConditionsAndGradients;
+  const HexVertexPatch patch(std::span<const HexAroundVertex>(hexes), kOrient, criterion);
   REQUIRE(patch.NumFunctions() == 32);
   CHECK(patch.MinValue(Vector3d::Zero()) == Approx(1.0).epsilon(1e-15));
   CHECK(patch.IsFeasible(Vector3d::Zero()));
@@ -169,7 +194,7 @@ TEST_CASE("hex patch: values, gradients and feasibility", "[quality][hex][patch]
       moved[free_corner] = x;
       double corner_f[8];
       Vector3d corner_g[8];
-      HexCornerScaledJacobiansAndGradients(moved, free_corner, corner_f, corner_g);
+      corner_values(moved, free_corner, corner_f, corner_g);
       for (int j = 0; j < 4; ++j) {
         const int corner = j == 0 ? free_corner : kHexCornerNeighbors[free_corner][j - 1];
         REQUIRE(f[4 * h + j] == Approx(corner_f[corner]).epsilon(1e-14));
@@ -178,6 +203,18 @@ TEST_CASE("hex patch: values, gradients and feasibility", "[quality][hex][patch]
     }
     CHECK(patch.MinValue(x) < 1.0);
   }
+}
+
+TEST_CASE("hex criterion: names round-trip", "[quality][hex]") {
+  for (const HexCriterion c : {HexCriterion::kMaxMinScaledJacobian, HexCriterion::kMaxMinInverseCondition}) {
+    HexCriterion parsed = c == HexCriterion::kMaxMinScaledJacobian ? HexCriterion::kMaxMinInverseCondition
+                                                                   : HexCriterion::kMaxMinScaledJacobian;
+    REQUIRE(FromString(ToString(c), &parsed));
+    CHECK(parsed == c);
+  }
+  HexCriterion unchanged = HexCriterion::kMaxMinInverseCondition;
+  CHECK_FALSE(FromString("maxmin-sine", &unchanged));
+  CHECK(unchanged == HexCriterion::kMaxMinInverseCondition);
 }
 
 }  // namespace
