@@ -20,6 +20,7 @@
 #include "apps/element_option.h"
 #include "apps/improve_hex.h"
 #include "apps/interrupt.h"
+#include "apps/smooth_args.h"
 #include "apps/smooth_report.h"
 #include "mesh/atomic_file.h"
 #include "mesh/error.h"
@@ -40,12 +41,7 @@ struct ImproveArgs {
   std::string swap;  ///< comma-separated criteria, e.g. "insphere,minmax"; empty: no swapping
   bool freeze_boundary = false;
   std::string json;  ///< report path, "-" for stdout, empty for none
-  std::string smooth;  ///< smoothing spec, e.g. "opt:maxmin-sine"; empty: no smoothing
-  int passes = SmoothOptions{}.passes;
-  std::string order = ToString(SmoothOptions{}.order);
-  std::string opt_start;  ///< "current", "laplacian" or empty (the element type's default)
-  double min_pass_improvement = SmoothOptions{}.min_pass_improvement;
-  double sharpness = SmoothCeresOptions{}.sharpness;
+  SmoothArgs smoothing;
   std::string element;  ///< "tet", "hex" or empty (the file's type)
   int threads = 0;  ///< smoothing threads; 0: hardware concurrency
   double time_limit = std::numeric_limits<double>::infinity();  ///< seconds
@@ -137,24 +133,12 @@ void RunSwapStages(const std::vector<SwapCriterion>& criteria, const ImproveArgs
 // --threads, with 0 meaning one per core.
 int ThreadCount(const ImproveArgs& a) { return a.threads > 0 ? a.threads : DefaultThreadCount(); }
 
-// The smoothing options of the command line; throws on a bad spec or order.
+// The smoothing options of the command line; throws on a bad flag.
 SmoothOptions ParseSmoothArgs(const ImproveArgs& a) {
-  SmoothOptions o;
-  if (!FromString(a.smooth, &o.spec))
-    throw Error("unknown smoother '" + a.smooth +
-                "' in --smooth (lap, smartlap:<criterion>, opt:<criterion>, ceres:<criterion>)");
-  if (!FromString(a.order, &o.order))
-    throw Error("unknown order '" + a.order + "' in --order (mesh, worst-first)");
-  if (!a.opt_start.empty() && !FromString(a.opt_start, &o.opt_start))
-    throw Error("unknown start '" + a.opt_start + "' in --opt-start (current, laplacian)");
-  if (a.passes < 0) throw Error("--passes must be >= 0");
-  o.passes = a.passes;
-  o.min_pass_improvement = a.min_pass_improvement;
-  o.ceres.sharpness = a.sharpness;
   // Always the coloured schedule, so that every thread count gives the same mesh.
   if (a.threads < 0) throw Error("--threads must be >= 0");
-  o.threads = ThreadCount(a);
-  return o;
+  return ParseSmoothArgs<SmoothOptions>(a.smoothing, ThreadCount(a),
+                                        "lap, smartlap:<criterion>, opt:<criterion>, ceres:<criterion>");
 }
 
 // Smoothing after swapping: progress on stderr, a line per pass.
@@ -174,9 +158,8 @@ void RunSmoothStage(SmoothOptions o, ImproveState& s) {
 void RunImproveHexes(HexMesh mesh, const ImproveArgs& a, StopCheck* stop) {
   if (!a.swap.empty()) throw Error(a.input + ": --swap works on tet meshes only; this is a hex mesh");
   if (a.threads < 0) throw Error("--threads must be >= 0");
-  RunImproveHex(std::move(mesh), {a.input, a.output, a.json, a.smooth, a.passes, a.order, a.opt_start,
-                                  a.min_pass_improvement, a.sharpness, ThreadCount(a), stop,
-                                  a.on_interrupt == "save"});
+  RunImproveHex(std::move(mesh),
+                {a.input, a.output, a.json, a.smoothing, ThreadCount(a), stop, a.on_interrupt == "save"});
 }
 
 // The limits of the command line; throws on a bad value.
@@ -246,7 +229,7 @@ void RunImprove(const ImproveArgs& a) {
   const bool json_to_stdout = a.json == "-";
   const std::vector<SwapCriterion> swap_criteria =
       a.swap.empty() ? std::vector<SwapCriterion>{} : ParseSwapSpec(a.swap);
-  const bool smooth = !a.smooth.empty();
+  const bool smooth = !a.smoothing.spec.empty();
   const SmoothOptions smooth_options = smooth ? ParseSmoothArgs(a) : SmoothOptions{};
   const BuildReport build = any.tet_report;
   ImproveState s{std::move(any.tets), Json::object(), {}, ThreadCount(a), &stop};
@@ -298,21 +281,21 @@ void RegisterImprove(CLI::App& app) {
                   "Swap criteria in order: insphere, minmax, insphere,minmax or minmax,insphere");
   cmd->add_flag("--freeze-boundary", args->freeze_boundary, "Keep the boundary triangulation (no 2-2 swaps)");
   cmd->add_option("--json", args->json, "Write the JSON report to this file ('-': stdout, nothing else)");
-  cmd->add_option("--smooth", args->smooth,
+  cmd->add_option("--smooth", args->smoothing.spec,
                   "Smooth after swapping: lap, smartlap:<criterion>, opt:<criterion> or ceres:<criterion>; "
                   "criteria: maxmin-angle, minmax-angle, maxmin-cosine, minmax-cosine, maxmin-sine, maxmin-aspect; "
                   "hex meshes: maxmin-scaled-jacobian, maxmin-inverse-condition");
-  cmd->add_option("--passes", args->passes, "Smoothing passes (each visits every interior vertex once)")
+  cmd->add_option("--passes", args->smoothing.passes, "Smoothing passes (each visits every interior vertex once)")
       ->capture_default_str();
-  cmd->add_option("--order", args->order, "Smoothing visit order: mesh or worst-first")->capture_default_str();
-  cmd->add_option("--opt-start", args->opt_start,
+  cmd->add_option("--order", args->smoothing.order, "Smoothing visit order: mesh or worst-first")->capture_default_str();
+  cmd->add_option("--opt-start", args->smoothing.opt_start,
                   "Start of each opt:<criterion> solve: current (the paper) or laplacian (the "
                   "neighbours' mean when it is valid and raises the local minimum)")
-      ->default_str("current");
-  cmd->add_option("--min-pass-improvement", args->min_pass_improvement,
+      ->capture_default_str();
+  cmd->add_option("--min-pass-improvement", args->smoothing.min_pass_improvement,
                   "Stop smoothing when a pass raises the criterion's minimum by less than this "
                   "(criterion units, radians for angles; default: never)");
-  cmd->add_option("--sharpness", args->sharpness, "Soft-minimum sharpness p of ceres:<criterion>")
+  cmd->add_option("--sharpness", args->smoothing.sharpness, "Soft-minimum sharpness p of ceres:<criterion>")
       ->capture_default_str();
   cmd->add_option("--element", args->element, kElementOptionHelp);
   cmd->add_option("--threads", args->threads,

@@ -18,30 +18,18 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-HexSmoothOptions ParseHexSmoothArgs(const HexImproveArgs& a) {
-  HexSmoothOptions o;
-  if (!FromString(a.smooth, &o.spec))
-    throw Error("unknown hex smoother '" + a.smooth +
-                "' in --smooth (lap, smartlap:<criterion>, opt:<criterion>, ceres:<criterion>; hex "
-                "criteria: maxmin-scaled-jacobian, maxmin-inverse-condition)");
-  if (!FromString(a.order, &o.order))
-    throw Error("unknown order '" + a.order + "' in --order (mesh, worst-first)");
-  if (!a.opt_start.empty() && !FromString(a.opt_start, &o.opt_start))
-    throw Error("unknown start '" + a.opt_start + "' in --opt-start (current, laplacian)");
-  if (a.passes < 0) throw Error("--passes must be >= 0");
-  o.passes = a.passes;
-  o.min_pass_improvement = a.min_pass_improvement;
-  o.ceres.sharpness = a.sharpness;
-  o.threads = a.threads;
-  o.stop = a.stop;
-  return o;
-}
-
 }  // namespace
 
 void RunImproveHex(HexMesh mesh, const HexImproveArgs& a) {
-  const bool smooth = !a.smooth.empty();
-  const HexSmoothOptions options = smooth ? ParseHexSmoothArgs(a) : HexSmoothOptions{};
+  const bool smooth = !a.smoothing.spec.empty();
+  HexSmoothOptions options;
+  if (smooth) {
+    options = ParseSmoothArgs<HexSmoothOptions>(
+        a.smoothing, a.threads,
+        "lap, smartlap:<criterion>, opt:<criterion>, ceres:<criterion>; hex criteria: "
+        "maxmin-scaled-jacobian, maxmin-inverse-condition");
+    options.stop = a.stop;
+  }
   Json report;
   report["input"] = a.input;
   report["output"] = a.output;

@@ -5,6 +5,7 @@
 
 #include <string>
 
+#include "apps/smooth_args.h"
 #include "mesh/hex_mesh.h"
 #include "mesh/run_limits.h"
 
@@ -13,12 +14,7 @@ namespace tetopt::app {
 struct HexImproveArgs {
   std::string input, output;
   std::string json;    ///< report path, "-" for stdout, empty for none
-  std::string smooth;  ///< smoothing spec, e.g. "opt:maxmin-scaled-jacobian"; empty: none
-  int passes = 6;
-  std::string order;
-  std::string opt_start;  ///< empty: HexSmoothOptions' default
-  double min_pass_improvement = 0.0;
-  double sharpness = 0.0;
+  SmoothArgs smoothing;        ///< smoothing.spec e.g. "opt:maxmin-scaled-jacobian"; empty: none
   int threads = 1;             ///< smoothing threads (>= 1: the coloured schedule, as for tets)
   StopCheck* stop = nullptr;   ///< --time-limit, --max-memory and Ctrl-C; may be null
   bool save_on_interrupt = false;  ///< --on-interrupt save
