@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -222,35 +223,14 @@ AnyMesh ReadAnyMesh(const std::string& path, std::optional<ElementKind> choice,
   return any;
 }
 
-void WriteMesh(const TetMesh& mesh, const std::string& path, const WriteOptions& options) {
-  const MeshFormat format = FormatFromPath(path);
-  CheckFields(mesh.NumTets(), "tets", path, options.cell_fields);
-  switch (format) {
-    case MeshFormat::kMedit:
-      WriteFileAtomically(path, WriteMedit(mesh.ToData()));
-      return;
-    case MeshFormat::kGmsh22:
-    case MeshFormat::kGmsh41:
-      WriteFileAtomically(path, WriteGmsh(mesh.ToData(), options.gmsh22));
-      return;
-    case MeshFormat::kVtkLegacy:
-      WriteFileAtomically(path, WriteVtkLegacy(MakeOutput(mesh), options.cell_fields));
-      return;
-    case MeshFormat::kVtu:
-      WriteFileAtomically(path, WriteVtu(MakeOutput(mesh), options.cell_fields));
-      return;
-    case MeshFormat::kTetGen: {
-      const TetGenPaths paths = TetGenPathsOf(path);
-      const TetGenTexts texts = WriteTetGen(mesh.ToData());
-      WriteFilesAtomically({paths.node, paths.ele, paths.face}, {texts.node, texts.ele, texts.face});
-      return;
-    }
-  }
-}
+namespace {
 
-void WriteMesh(const HexMesh& mesh, const std::string& path, const WriteOptions& options) {
+// Writes a tet or hex mesh in the format of the path's extension.
+template <typename M>
+void WriteCells(const M& mesh, Index cells, const char* cell_name, const std::string& path,
+                const WriteOptions& options) {
   const MeshFormat format = FormatFromPath(path);
-  CheckFields(mesh.NumHexes(), "hexes", path, options.cell_fields);
+  CheckFields(cells, cell_name, path, options.cell_fields);
   switch (format) {
     case MeshFormat::kMedit:
       WriteFileAtomically(path, WriteMedit(mesh.ToData()));
@@ -266,8 +246,25 @@ void WriteMesh(const HexMesh& mesh, const std::string& path, const WriteOptions&
       WriteFileAtomically(path, WriteVtu(MakeOutput(mesh), options.cell_fields));
       return;
     case MeshFormat::kTetGen:
-      throw Error(path + ": TetGen files hold tetrahedra only; write the hex mesh as .mesh, .msh, .vtk or .vtu");
+      if constexpr (std::is_same_v<M, TetMesh>) {
+        const TetGenPaths paths = TetGenPathsOf(path);
+        const TetGenTexts texts = WriteTetGen(mesh.ToData());
+        WriteFilesAtomically({paths.node, paths.ele, paths.face}, {texts.node, texts.ele, texts.face});
+        return;
+      } else {
+        throw Error(path + ": TetGen files hold tetrahedra only; write the hex mesh as .mesh, .msh, .vtk or .vtu");
+      }
   }
+}
+
+}  // namespace
+
+void WriteMesh(const TetMesh& mesh, const std::string& path, const WriteOptions& options) {
+  WriteCells(mesh, mesh.NumTets(), "tets", path, options);
+}
+
+void WriteMesh(const HexMesh& mesh, const std::string& path, const WriteOptions& options) {
+  WriteCells(mesh, mesh.NumHexes(), "hexes", path, options);
 }
 
 }  // namespace tetopt
