@@ -78,8 +78,12 @@ struct CornerScaledJacobian {
 struct CornerCondition {
   static double Value(const Eigen::Vector3d& e0, const Eigen::Vector3d& e1,
                       const Eigen::Vector3d& e2) {
-    Eigen::Vector3d d[3];
-    return ValueAndPartials(e0, e1, e2, d);
+    const Eigen::Vector3d c0 = e1.cross(e2);
+    const double jacobian = e0.dot(c0);
+    if (!(jacobian > 0.0)) return std::numeric_limits<double>::max();
+    const double frobenius2 = e0.squaredNorm() + e1.squaredNorm() + e2.squaredNorm();
+    const double adjugate2 = c0.squaredNorm() + e2.cross(e0).squaredNorm() + e0.cross(e1).squaredNorm();
+    return std::sqrt(frobenius2 * adjugate2) / (3.0 * jacobian);
   }
   static double ValueAndPartials(const Eigen::Vector3d& e0, const Eigen::Vector3d& e1,
                                  const Eigen::Vector3d& e2, Eigen::Vector3d* d) {
@@ -113,8 +117,8 @@ struct CornerCondition {
 struct CornerInverseCondition {
   static double Value(const Eigen::Vector3d& e0, const Eigen::Vector3d& e1,
                       const Eigen::Vector3d& e2) {
-    Eigen::Vector3d d[3];
-    return ValueAndPartials(e0, e1, e2, d);
+    const double condition = CornerCondition::Value(e0, e1, e2);
+    return condition == std::numeric_limits<double>::max() ? 0.0 : 1.0 / condition;
   }
   static double ValueAndPartials(const Eigen::Vector3d& e0, const Eigen::Vector3d& e1,
                                  const Eigen::Vector3d& e2, Eigen::Vector3d* d) {
