@@ -11,7 +11,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -26,6 +25,8 @@
 #include "mesh/quality_report.h"
 #include "mesh/swap.h"
 #include "mesh/tet_mesh.h"
+
+#include "mesh_invariants.h"
 
 namespace fs = std::filesystem;
 using namespace tetopt;
@@ -147,8 +148,6 @@ MeshData ScrambledGrid(int n, int flips, unsigned seed) {
   return m.ToData();
 }
 
-bool BitEqual(const Vector3d& a, const Vector3d& b) { return std::memcmp(a.data(), b.data(), sizeof a) == 0; }
-
 bool NoNaN(const QualityReport& r) {
   for (double v : {r.min_dihedral, r.max_dihedral, r.pct_below_6, r.pct_below_12, r.pct_below_18, r.pct_above_162,
                    r.pct_above_168, r.pct_above_174, r.volume})
@@ -171,11 +170,7 @@ std::string Lower(std::string s) {
 
 double BoundaryArea(const TetMesh& m) {
   double area = 0;
-  for (Index b = 0; b < m.NumBoundaryFaces(); ++b) {
-    const FaceRef f = m.Boundary(b).face;
-    const Triangle v = m.FaceVertices(FaceTet(f), FaceCorner(f));
-    area += 0.5 * (m.Point(v[1]) - m.Point(v[0])).cross(m.Point(v[2]) - m.Point(v[0])).norm();
-  }
+  for (const auto& [tag, tag_area] : test::BoundaryAreaByTag(m)) area += tag_area;
   return area;
 }
 
@@ -346,7 +341,7 @@ TEST_CASE("writers write no nan and read back bit-exactly at 1e-200 and 1e200", 
       REQUIRE(back.NumVertices() == m.NumVertices());
       CHECK(back.NumTets() == m.NumTets());
       bool same = true;
-      for (Index v = 0; v < m.NumVertices(); ++v) same = same && BitEqual(back.Point(v), m.Point(v));
+      for (Index v = 0; v < m.NumVertices(); ++v) same = same && test::BitEqual(back.Point(v), m.Point(v));
       CHECK(same);
     }
   }

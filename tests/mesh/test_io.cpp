@@ -23,6 +23,8 @@
 #include "mesh/text_reader.h"
 #include "mesh/text_writer.h"
 
+#include "mesh_invariants.h"
+
 namespace fs = std::filesystem;
 using namespace tetopt;
 
@@ -90,10 +92,6 @@ int CubeSide(const TetMesh& m, const Triangle& t) {
     if (m.Point(t[1])[axis] == c && m.Point(t[2])[axis] == c) return 1 + 2 * axis + static_cast<int>(c);
   }
   return -1;
-}
-
-bool BitEqual(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-  return std::memcmp(a.data(), b.data(), sizeof(double) * 3) == 0;
 }
 
 // A jittered n^3 grid of cubes, each split into 6 tets around its main
@@ -272,7 +270,7 @@ TEST_CASE("round trip through every writer", "[io]") {
     const TetMesh back = ReadMesh(path);
     REQUIRE(back.NumVertices() == original.NumVertices());
     for (Index v = 0; v < back.NumVertices(); ++v) {
-      REQUIRE(BitEqual(back.Point(v), original.Point(v)));
+      REQUIRE(test::BitEqual(back.Point(v), original.Point(v)));
       CHECK(back.VertexTag(v) == (c.vertex_tags ? original.VertexTag(v) : 0));
     }
     CHECK(TetsWithRegions(back) == TetsWithRegions(original));

@@ -14,7 +14,6 @@
 
 #include <algorithm>
 #include <cstdlib>
-#include <cstring>
 #include <limits>
 #include <map>
 #include <string>
@@ -26,6 +25,8 @@
 #include "mesh/swap.h"
 #include "mesh/tet_mesh.h"
 #include "quality/criterion.h"
+
+#include "mesh_invariants.h"
 
 using namespace tetopt;
 using Eigen::Vector3d;
@@ -60,38 +61,6 @@ TetMesh Generated(int seed, bool regions) {
   return TetMesh::Build(d);
 }
 
-std::array<Index, 3> Sorted(Triangle t) {
-  std::sort(t.begin(), t.end());
-  return t;
-}
-
-std::vector<std::pair<std::array<Index, 3>, int>> BoundaryFaces(const TetMesh& m) {
-  std::vector<std::pair<std::array<Index, 3>, int>> v;
-  for (Index b = 0; b < m.NumBoundaryFaces(); ++b) {
-    const FaceRef f = m.Boundary(b).face;
-    v.emplace_back(Sorted(m.FaceVertices(FaceTet(f), FaceCorner(f))), m.Boundary(b).tag);
-  }
-  std::sort(v.begin(), v.end());
-  return v;
-}
-
-std::map<int, double> BoundaryAreaByTag(const TetMesh& m) {
-  std::map<int, double> area;
-  for (Index b = 0; b < m.NumBoundaryFaces(); ++b) {
-    const FaceRef f = m.Boundary(b).face;
-    const Triangle v = m.FaceVertices(FaceTet(f), FaceCorner(f));
-    area[m.Boundary(b).tag] += 0.5 * (m.Point(v[1]) - m.Point(v[0])).cross(m.Point(v[2]) - m.Point(v[0])).norm();
-  }
-  return area;
-}
-
-std::map<int, double> RegionVolumes(const TetMesh& m) {
-  std::map<int, double> volume;
-  for (Index t = 0; t < m.NumTetSlots(); ++t)
-    if (m.IsLive(t)) volume[m.Region(t)] += m.TetVolume(t);
-  return volume;
-}
-
 // The smallest criterion value over all tets, in criterion units.
 double CriterionMinimum(const TetMesh& m, quality::Criterion c) {
   double lowest = std::numeric_limits<double>::infinity();
@@ -105,29 +74,16 @@ double CriterionMinimum(const TetMesh& m, quality::Criterion c) {
   return lowest;
 }
 
-bool SamePoint(const Vector3d& a, const Vector3d& b) { return std::memcmp(a.data(), b.data(), sizeof a) == 0; }
-
 // The guarantees every run keeps. `boundary_fixed`: the boundary faces
 // must be the same (smoothing, or swapping with a frozen boundary).
 void CheckRun(const TetMesh& before, const TetMesh& after, bool boundary_fixed) {
-  CHECK(after.CheckConsistency().empty());
-  CHECK(after.CountNonPositive() == 0);
-  CHECK(after.NumVertices() == before.NumVertices());
-  CHECK(after.Volume() == Approx(before.Volume()).epsilon(1e-11));
-  const std::vector<char> flags = before.BoundaryVertexFlags();
-  CHECK(after.BoundaryVertexFlags() == flags);
-  bool fixed = true;
-  for (Index v = 0; v < before.NumVertices(); ++v)
-    if (flags[v]) fixed = fixed && SamePoint(before.Point(v), after.Point(v));
-  CHECK(fixed);
+  test::CheckMeshInvariants(before, after, 1e-11);
   if (boundary_fixed) {
-    CHECK(BoundaryFaces(after) == BoundaryFaces(before));
+    CHECK(test::BoundaryFaces(after) == test::BoundaryFaces(before));
   } else {
-    const auto area_before = BoundaryAreaByTag(before), area_after = BoundaryAreaByTag(after);
-    REQUIRE(area_after.size() == area_before.size());
-    for (const auto& [tag, area] : area_before) CHECK(area_after.at(tag) == Approx(area).epsilon(1e-11));
+    test::CheckBoundaryAreas(before, after, 1e-11);
   }
-  const auto regions_before = RegionVolumes(before), regions_after = RegionVolumes(after);
+  const auto regions_before = test::RegionVolumes(before), regions_after = test::RegionVolumes(after);
   REQUIRE(regions_after.size() == regions_before.size());
   for (const auto& [region, volume] : regions_before) {
     INFO("region " << region);

@@ -14,6 +14,8 @@
 #include "mesh/tet_mesh.h"
 #include "quality/criterion.h"
 
+#include "mesh_invariants.h"
+
 using namespace tetopt;
 
 namespace {
@@ -43,13 +45,7 @@ double CriterionMinimum(const TetMesh& m, quality::Criterion c) {
   return lowest;
 }
 
-void CheckValid(const TetMesh& before, const TetMesh& after) {
-  CHECK(after.CheckConsistency().empty());
-  CHECK(after.CountNonPositive() == 0);
-  CHECK(after.NumVertices() == before.NumVertices());
-  CHECK(after.Volume() == Approx(before.Volume()).epsilon(1e-11));
-  CHECK(after.BoundaryVertexFlags() == before.BoundaryVertexFlags());
-}
+void CheckValid(const TetMesh& before, const TetMesh& after) { test::CheckMeshInvariants(before, after, 1e-11); }
 
 }  // namespace
 

@@ -19,6 +19,8 @@
 #include "mesh/vertex_smoother.h"
 #include "quality/criterion.h"
 
+#include "mesh_invariants.h"
+
 using namespace tetopt;
 using Eigen::Vector3d;
 using quality::Criterion;
@@ -76,9 +78,8 @@ bool StarPositive(const TetMesh& mesh, const VertexIncidence& incidence, Index v
 /// the pass, the whole mesh. Returns the smoother's counters.
 SmoothCounters CheckInvariantsOnePass(TetMesh& mesh, const SmoothOptions& options, Index stride) {
   const SmoothTopology topology = SmoothTopology::Build(mesh);
+  const TetMesh before_pass = mesh;
   const std::vector<Vector3d> original = mesh.Points();
-  const double volume = mesh.Volume();
-  const Index vertices = mesh.NumVertices();
   const auto smoother = MakeVertexSmoother(options, mesh, topology);
   const bool lap = options.spec.method == SmoothMethod::kLaplacian;
   Index failures = 0;
@@ -106,14 +107,7 @@ SmoothCounters CheckInvariantsOnePass(TetMesh& mesh, const SmoothOptions& option
     }
   }
   CHECK(failures == 0);
-  CHECK(mesh.NumVertices() == vertices);
-  CHECK(mesh.CountNonPositive() == 0);
-  CHECK(mesh.CheckConsistency().empty());
-  CHECK(mesh.Volume() == Approx(volume).epsilon(1e-12));
-  Index boundary_moved = 0;
-  for (Index v = 0; v < mesh.NumVertices(); ++v)
-    boundary_moved += topology.boundary[v] && mesh.Point(v) != original[v];
-  CHECK(boundary_moved == 0);
+  test::CheckMeshInvariants(before_pass, mesh);
   return smoother->counters();
 }
 

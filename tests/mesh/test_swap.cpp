@@ -17,6 +17,8 @@
 #include "mesh/swap.h"
 #include "quality/tet_dihedral.h"
 
+#include "mesh_invariants.h"
+
 using namespace tetopt;
 using Eigen::Vector3d;
 
@@ -44,37 +46,18 @@ std::pair<Index, int> FirstInteriorFace(const TetMesh& m) {
   return {kNoIndex, -1};
 }
 
-double TriangleArea(const TetMesh& m, const Triangle& v) {
-  return 0.5 * (m.Point(v[1]) - m.Point(v[0])).cross(m.Point(v[2]) - m.Point(v[0])).norm();
-}
-
-// Boundary area per tag.
-std::map<int, double> BoundaryAreaByTag(const TetMesh& m) {
-  std::map<int, double> area;
-  for (Index b = 0; b < m.NumBoundaryFaces(); ++b) {
-    const BoundaryFace& bf = m.Boundary(b);
-    area[bf.tag] += TriangleArea(m, m.FaceVertices(FaceTet(bf.face), FaceCorner(bf.face)));
-  }
-  return area;
-}
-
 bool TetHasEdge(const Tet& t, Index a, Index b) {
   return std::count(t.begin(), t.end(), a) + std::count(t.begin(), t.end(), b) == 2;
 }
 
 // The invariants every swap sequence keeps.
+// Swapping moves no vertex at all, interior ones included.
 void CheckInvariants(const TetMesh& before, const TetMesh& after) {
-  CHECK(after.CheckConsistency().empty());
-  CHECK(after.CountNonPositive() == 0);
-  CHECK(after.NumVertices() == before.NumVertices());
-  CHECK(after.Volume() == Approx(before.Volume()).epsilon(1e-12));
-  CHECK(after.BoundaryVertexFlags() == before.BoundaryVertexFlags());
+  test::CheckMeshInvariants(before, after);
   bool same_points = true;
   for (Index v = 0; v < before.NumVertices(); ++v) same_points &= before.Point(v) == after.Point(v);
   CHECK(same_points);
-  const auto area_before = BoundaryAreaByTag(before), area_after = BoundaryAreaByTag(after);
-  REQUIRE(area_before.size() == area_after.size());
-  for (const auto& [tag, area] : area_before) CHECK(area_after.at(tag) == Approx(area).epsilon(1e-12));
+  test::CheckBoundaryAreas(before, after);
 }
 
 // Largest dihedral angle (radians) of a set of tets, by the quality/ functor
