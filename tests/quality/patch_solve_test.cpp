@@ -18,24 +18,9 @@ using Eigen::Vector3d;
 const auto kOrient = [](const Vector3d& a, const Vector3d& b, const Vector3d& c,
                         const Vector3d& d) { return test::DoubleOrient(a, b, c, d); };
 
-/// The star of the origin in the octahedron with vertices +-e_i.
-std::vector<OppositeFace> OctahedronStar() {
-  std::vector<OppositeFace> faces;
-  for (int sx = -1; sx <= 1; sx += 2) {
-    for (int sy = -1; sy <= 1; sy += 2) {
-      for (int sz = -1; sz <= 1; sz += 2) {
-        OppositeFace f = {Vector3d(sx, 0, 0), Vector3d(0, sy, 0), Vector3d(0, 0, sz)};
-        if (test::DoubleOrient(Vector3d::Zero(), f[0], f[1], f[2]) < 0) std::swap(f[1], f[2]);
-        faces.push_back(f);
-      }
-    }
-  }
-  return faces;
-}
-
 TEST_CASE("patch solve: every criterion improves an off-center vertex",
           "[quality][patch][solve]") {
-  const std::vector<OppositeFace> faces = OctahedronStar();
+  const std::vector<OppositeFace> faces = test::OctahedronStar();
   std::mt19937 rng(51);
   for (const Criterion c : kAllCriteria) {
     const CriterionPatch<decltype(kOrient)> patch(faces, CriterionMeasure(c), kOrient);
@@ -54,7 +39,7 @@ TEST_CASE("patch solve: every criterion improves an off-center vertex",
 
 TEST_CASE("patch solve: maxmin-angle recenters the octahedron vertex",
           "[quality][patch][solve]") {
-  const std::vector<OppositeFace> faces = OctahedronStar();
+  const std::vector<OppositeFace> faces = test::OctahedronStar();
   const CriterionPatch<decltype(kOrient)> patch(faces, CriterionMeasure(Criterion::kMaxMinAngle), kOrient);
   Vector3d x(0.2, -0.1, 0.15);
   minimax::Maximize(patch, x);

@@ -1,5 +1,6 @@
 // Shared helpers for the quality/ tests: random and nearly degenerate tets,
-// a floating-point orientation test and finite-difference gradients.
+// a floating-point orientation test, finite-difference gradients and a
+// model vertex star.
 #pragma once
 
 #include <algorithm>
@@ -8,9 +9,12 @@
 #include <limits>
 #include <random>
 #include <utility>
+#include <vector>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+
+#include "quality/vertex_patch.h"
 
 namespace tetopt::quality::test {
 
@@ -138,6 +142,22 @@ double GradientCheckRatio(const F& values, const Vector3d& x, double length_scal
   double worst = 0.0;
   for (int i = 0; i < n; ++i) worst = std::max(worst, best[i]);
   return worst;
+}
+
+/// The star of the origin in the octahedron with vertices +-e_i: eight
+/// tets, each face ordered so that (origin, face) is positive.
+inline std::vector<OppositeFace> OctahedronStar() {
+  std::vector<OppositeFace> faces;
+  for (int sx = -1; sx <= 1; sx += 2) {
+    for (int sy = -1; sy <= 1; sy += 2) {
+      for (int sz = -1; sz <= 1; sz += 2) {
+        OppositeFace f = {Vector3d(sx, 0, 0), Vector3d(0, sy, 0), Vector3d(0, 0, sz)};
+        if (DoubleOrient(Vector3d::Zero(), f[0], f[1], f[2]) < 0) std::swap(f[1], f[2]);
+        faces.push_back(f);
+      }
+    }
+  }
+  return faces;
 }
 
 }  // namespace tetopt::quality::test

@@ -41,25 +41,9 @@ struct TwoValueMeasure {
 static_assert(TetMeasure<TwoValueMeasure>);
 static_assert(minimax::Problem<VertexPatch<TwoValueMeasure, Orient>>);
 
-/// The star of the origin in an octahedron: eight tets, each face ordered
-/// so that (origin, face) is positive.
-std::vector<OppositeFace> OctahedronStar() {
-  std::vector<OppositeFace> faces;
-  for (int sx = -1; sx <= 1; sx += 2) {
-    for (int sy = -1; sy <= 1; sy += 2) {
-      for (int sz = -1; sz <= 1; sz += 2) {
-        OppositeFace f = {Vector3d(sx, 0, 0), Vector3d(0, sy, 0), Vector3d(0, 0, sz)};
-        if (test::DoubleOrient(Vector3d::Zero(), f[0], f[1], f[2]) < 0) std::swap(f[1], f[2]);
-        faces.push_back(f);
-      }
-    }
-  }
-  return faces;
-}
-
 TEST_CASE("patch: values and gradients agree with the per-tet functors",
           "[quality][patch]") {
-  const std::vector<OppositeFace> faces = OctahedronStar();
+  const std::vector<OppositeFace> faces = test::OctahedronStar();
   std::mt19937 rng(31);
   for (const Criterion c : kAllCriteria) {
     const CriterionPatch<Orient> patch(faces, CriterionMeasure(c), kOrient);
@@ -106,7 +90,7 @@ TEST_CASE("patch: values and gradients agree with the per-tet functors",
 }
 
 TEST_CASE("patch: a measure with a compile-time count", "[quality][patch]") {
-  const std::vector<OppositeFace> faces = OctahedronStar();
+  const std::vector<OppositeFace> faces = test::OctahedronStar();
   const VertexPatch patch(faces, TwoValueMeasure{}, kOrient);
   REQUIRE(patch.NumFunctions() == 16);
   const Vector3d x(0.1, -0.2, 0.05);
@@ -125,7 +109,7 @@ TEST_CASE("patch: a measure with a compile-time count", "[quality][patch]") {
 }
 
 TEST_CASE("patch: feasibility rejects non-positive incident tets", "[quality][patch]") {
-  const std::vector<OppositeFace> faces = OctahedronStar();
+  const std::vector<OppositeFace> faces = test::OctahedronStar();
   const CriterionPatch<Orient> patch(faces, CriterionMeasure(Criterion::kMaxMinAngle), kOrient);
   CHECK(patch.IsFeasible(Vector3d::Zero()));
   CHECK(patch.IsFeasible(Vector3d(0.3, 0.3, 0.3)));
@@ -138,7 +122,7 @@ TEST_CASE("patch: feasibility rejects non-positive incident tets", "[quality][pa
 
 TEST_CASE("patch: the symmetric center is a local optimum of the min angle",
           "[quality][patch]") {
-  const std::vector<OppositeFace> faces = OctahedronStar();
+  const std::vector<OppositeFace> faces = test::OctahedronStar();
   const CriterionPatch<Orient> patch(faces, CriterionMeasure(Criterion::kMaxMinAngle), kOrient);
   const double center = patch.MinValue(Vector3d::Zero());
   std::mt19937 rng(32);
