@@ -11,24 +11,13 @@
 
 #include "mesh/expansion.h"
 
+#include "exact_rational.h"
+
 namespace {
 
 using boost::multiprecision::cpp_int;
 using boost::multiprecision::cpp_rational;
-
-cpp_rational Exact(double x) {
-  int e = 0;
-  const double m = std::frexp(x, &e);
-  const auto mantissa = static_cast<std::int64_t>(std::ldexp(m, 53));
-  cpp_rational r(cpp_int(mantissa < 0 ? -mantissa : mantissa));
-  const int shift = e - 53;
-  if (shift >= 0) {
-    r *= cpp_rational(cpp_int(1) << shift);
-  } else {
-    r /= cpp_rational(cpp_int(1) << -shift);
-  }
-  return mantissa < 0 ? cpp_rational(-r) : r;
-}
+using tetopt::test::Exact;
 
 }  // namespace
 

@@ -18,6 +18,8 @@
 #include "mesh/predicate_stage.h"
 #include "mesh/predicates.h"
 
+#include "exact_rational.h"
+
 namespace {
 
 using boost::multiprecision::cpp_int;
@@ -27,19 +29,7 @@ using Vec = Eigen::Vector3d;
 using Rng = std::mt19937_64;
 
 // ------------------------------------------------------------- reference
-cpp_rational Exact(double x) {
-  int e = 0;
-  const double m = std::frexp(x, &e);
-  const auto mantissa = static_cast<std::int64_t>(std::ldexp(m, 53));
-  cpp_rational r(cpp_int(mantissa < 0 ? -mantissa : mantissa));
-  const int shift = e - 53;
-  if (shift >= 0) {
-    r *= cpp_rational(cpp_int(1) << shift);
-  } else {
-    r /= cpp_rational(cpp_int(1) << -shift);
-  }
-  return mantissa < 0 ? cpp_rational(-r) : r;
-}
+using tetopt::test::Exact;
 
 int Sign(const cpp_rational& x) { return x.sign(); }
 
