@@ -117,6 +117,19 @@ def claim_a_table5(r, kind):
             all(best["max_dihedral"] <= x["max_dihedral"] for x in q.values()))
 
 
+def worst_end(q):
+    """The worst dihedral angle counted from either end: min(min angle, 180 - max angle), degrees."""
+    return min(q["min_dihedral"], 180.0 - q["max_dihedral"])
+
+
+def claim_a_ends(r, kind):
+    """(a) read as the paper's conclusion (both extremes at once): BEST has the largest worst_end of the 12."""
+    q = {p: r.quality(kind, p[0], p[1], 6) for p in pipelines(kind)}
+    others = [p for p in q if p != BEST]
+    rival = max(others, key=lambda p: worst_end(q[p]))
+    return worst_end(q[BEST]) >= worst_end(q[rival]), worst_end(q[BEST]), rival, worst_end(q[rival])
+
+
 def pass_series(r, kind):
     smooth = PASS_TABLE[kind][1]
     return [r.quality(kind, "insphere+minmax", smooth, k) for k in range(7)]
@@ -180,17 +193,19 @@ def tables(r, paper):
 
 
 def seeds(paper):
-    print("| mesh | seed | (a) min | (a) max | (a) within Table 5: min / max | best pipeline min / max | best min of all 12 | best max of all 12 | better in both | (b) pass-4 share min / max |")
-    print("|---|---:|---|---|---|---|---|---|---|---|")
+    print("| mesh | seed | (a) min | (a) max | (a) within Table 5: min / max | (a) worst end of all 12: ours / best other | best pipeline min / max | best min of all 12 | best max of all 12 | better in both | (b) pass-4 share min / max |")
+    print("|---|---:|---|---|---|---|---|---|---|---|---|")
     for s in seed_range:
         with tempfile.TemporaryDirectory() as d:
             r = Runner(d, s)
             for kind in ("rand1", "rand2"):
                 ok_min, ok_max, best, am, bm, ax, bx, dom = claim_a(r, kind)
                 t5_min, t5_max = claim_a_table5(r, kind)
+                ends_ok, ends_best, rival, ends_rival = claim_a_ends(r, kind)
                 smin, smax = flattening(pass_series(r, kind))
                 print(f"| {kind} | {s} | {'holds' if ok_min else 'no'} | {'holds' if ok_max else 'no'} | "
                       f"{'holds' if t5_min else 'no'} / {'holds' if t5_max else 'no'} | "
+                      f"{'holds' if ends_ok else 'no'}: {ends_best:.3g} / {ends_rival:.3g} ({rival[0]}, {rival[1]}) | "
                       f"{best['min_dihedral']:.3g} / {best['max_dihedral']:.5g} | "
                       f"{bm['min_dihedral']:.3g} ({am[0]}, {am[1]}) | {bx['max_dihedral']:.5g} ({ax[0]}, {ax[1]}) | "
                       f"{', '.join(p[0] + ' ' + p[1] for p in dom) or 'none'} | {100 * smin:.0f}% / {100 * smax:.0f}% |", flush=True)
