@@ -24,11 +24,13 @@
 #include "apps/smooth_report.h"
 #include "mesh/atomic_file.h"
 #include "mesh/error.h"
+#include "mesh/improve.h"
 #include "mesh/mesh_io.h"
 #include "mesh/parallel_for.h"
 #include "mesh/quality_report.h"
 #include "mesh/run_limits.h"
 #include "mesh/smooth.h"
+#include "mesh/swap_report.h"
 #include "mesh/swap.h"
 
 namespace tetopt::app {
@@ -47,6 +49,7 @@ struct ImproveArgs {
   double time_limit = std::numeric_limits<double>::infinity();  ///< seconds
   double max_memory = std::numeric_limits<double>::infinity();  ///< MiB of resident memory
   std::string on_interrupt = "discard";                         ///< "save" or "discard"
+  int cycles = ImproveOptions{}.cycles;  ///< swap-then-smooth cycles
 };
 
 /// A quality snapshot for the table: which stage it follows and the report.
@@ -55,15 +58,6 @@ struct QualityRow {
   QualityReport report;
 };
 
-/// What the stages share: the mesh, the JSON report, the table rows and
-/// the stop condition they poll.
-struct ImproveState {
-  TetMesh mesh;
-  Json report;
-  std::vector<QualityRow> rows;
-  int threads = 1;  ///< for the quality reports
-  StopCheck* stop = nullptr;
-};
 
 Json QualityJson(const QualityReport& r) { return Json::parse(QualityReportJson(r)); }
 
@@ -83,51 +77,41 @@ std::vector<SwapCriterion> ParseSwapSpec(const std::string& spec) {
   }
 }
 
-// One SwapFaces call per criterion, so that the quality after each stage
-// can be reported; the timings are those of the swapping alone.
-void RunSwapStages(const std::vector<SwapCriterion>& criteria, const ImproveArgs& a, ImproveState& s) {
-  SwapOptions o;
-  o.freeze_boundary = a.freeze_boundary;
-  o.stop = s.stop;
+// The stderr line of one swap stage.
+void PrintSwapStage(const ImproveSwapStage& stage) {
+  const SwapStageSummary& st = stage.summary;
+  const auto count = [&st](FlipKind k) { return static_cast<long long>(st.Swaps(k)); };
+  std::fprintf(stderr,
+               "tetopt: swap %s: %lld swaps (2-3 %lld, 3-2 %lld, 2-2 %lld, 4-4 %lld) in %lld passes, "
+               "%lld faces tried, %.4f s; %s\n",
+               ToString(st.criterion), static_cast<long long>(st.TotalSwaps()), count(FlipKind::k23),
+               count(FlipKind::k32), count(FlipKind::k22), count(FlipKind::k44),
+               static_cast<long long>(st.passes), static_cast<long long>(st.faces_tried), st.seconds,
+               ToString(st.termination));
+}
+
+// The report's "swap" object of one cycle: each stage's swaps of each
+// kind, passes and time, and the quality after it.
+Json SwapJson(const std::vector<ImproveSwapStage>& stages, bool freeze_boundary) {
   Json swap;
   swap["sequence"] = Json::array();
-  swap["freeze_boundary"] = a.freeze_boundary;
-  Json stages = Json::array();
+  swap["freeze_boundary"] = freeze_boundary;
+  Json stages_json = Json::array();
   double seconds = 0.0;
   SwapTermination termination = SwapTermination::kConverged;
-  for (const SwapCriterion c : criteria) {
-    o.criteria = {c};
-    const SwapStageSummary st = SwapFaces(s.mesh, o).stages.front();
+  for (const ImproveSwapStage& stage : stages) {
+    const SwapStageSummary& st = stage.summary;
     seconds += st.seconds;
     if (st.termination != SwapTermination::kConverged) termination = st.termination;
-    const QualityReport q = ComputeQualityReport(s.mesh, s.threads);
-    s.rows.push_back({std::string("swap ") + ToString(c), q});
-    const auto count = [&st](FlipKind k) { return static_cast<long long>(st.Swaps(k)); };
-    std::fprintf(stderr,
-                 "tetopt: swap %s: %lld swaps (2-3 %lld, 3-2 %lld, 2-2 %lld, 4-4 %lld) in %lld passes, "
-                 "%lld faces tried, %.4f s; %s\n",
-                 ToString(c), static_cast<long long>(st.TotalSwaps()), count(FlipKind::k23),
-                 count(FlipKind::k32), count(FlipKind::k22), count(FlipKind::k44),
-                 static_cast<long long>(st.passes), static_cast<long long>(st.faces_tried), st.seconds,
-                 ToString(st.termination));
-    Json swaps;
-    for (int k = 0; k < kNumFlipKinds; ++k) swaps[ToString(static_cast<FlipKind>(k))] = st.swaps[k];
-    Json stage;
-    stage["criterion"] = ToString(c);
-    stage["swaps"] = std::move(swaps);
-    stage["total_swaps"] = st.TotalSwaps();
-    stage["passes"] = st.passes;
-    stage["faces_tried"] = st.faces_tried;
-    stage["seconds"] = st.seconds;
-    stage["termination"] = ToString(st.termination);
-    stage["quality"] = QualityJson(q);
-    swap["sequence"].push_back(ToString(c));
-    stages.push_back(std::move(stage));
+    Json j = Json::parse(SwapStageJson(st));
+    j["quality"] = QualityJson(stage.quality);
+    swap["sequence"].push_back(ToString(st.criterion));
+    stages_json.push_back(std::move(j));
   }
-  swap["stages"] = std::move(stages);
+  swap["stages"] = std::move(stages_json);
   swap["seconds"] = seconds;
   swap["termination"] = ToString(termination);
-  s.report["swap"] = std::move(swap);
+  return swap;
 }
 
 // --threads, with 0 meaning one per core.
@@ -141,22 +125,10 @@ SmoothOptions ParseSmoothArgs(const ImproveArgs& a) {
                                         "lap, smartlap:<criterion>, opt:<criterion>, ceres:<criterion>");
 }
 
-// Smoothing after swapping: progress on stderr, a line per pass.
-void RunSmoothStage(SmoothOptions o, ImproveState& s) {
-  o.stop = s.stop;
-  const SmoothSummary summary = SmoothMesh(s.mesh, o, [&o](const SmoothPassStats& p) {
-    std::fprintf(stderr, "%s\n", SmoothPassLine(o.spec, o.passes, p).c_str());
-  });
-  std::fprintf(stderr, "tetopt: smooth %s: %s after %zu passes, %d interior vertices, %.4f s\n",
-               ToString(o.spec).c_str(), ToString(summary.termination), summary.passes.size(),
-               summary.interior_vertices, summary.seconds);
-  s.rows.push_back({"smooth " + ToString(o.spec), summary.after});
-  s.report["smooth"] = SmoothReportJson(o, summary);
-}
-
 // A hex mesh is smoothed only; its inverted hexes are refused at reading.
 void RunImproveHexes(HexMesh mesh, const ImproveArgs& a, StopCheck* stop) {
   if (!a.swap.empty()) throw Error(a.input + ": --swap works on tet meshes only; this is a hex mesh");
+  if (a.cycles != 1) throw Error(a.input + ": --cycles works on tet meshes only; this is a hex mesh");
   if (a.threads < 0) throw Error("--threads must be >= 0");
   RunImproveHex(std::move(mesh),
                 {a.input, a.output, a.json, a.smoothing, ThreadCount(a), stop, a.on_interrupt == "save"});
@@ -227,43 +199,97 @@ void RunImprove(const ImproveArgs& a) {
   AnyMesh any = ReadAnyMesh(a.input, ParseElementOption(a.element));
   if (any.kind == ElementKind::kHex) return RunImproveHexes(std::move(any.hexes), a, &stop);
   const bool json_to_stdout = a.json == "-";
+  if (a.cycles < 1) throw Error("--cycles must be >= 1");
   const std::vector<SwapCriterion> swap_criteria =
       a.swap.empty() ? std::vector<SwapCriterion>{} : ParseSwapSpec(a.swap);
   const bool smooth = !a.smoothing.spec.empty();
   const SmoothOptions smooth_options = smooth ? ParseSmoothArgs(a) : SmoothOptions{};
   const BuildReport build = any.tet_report;
-  ImproveState s{std::move(any.tets), Json::object(), {}, ThreadCount(a), &stop};
+  TetMesh mesh = std::move(any.tets);
+  Json report;
+  std::vector<QualityRow> rows;
   if (build.flipped_all)
     std::fprintf(stderr, "tetopt: note: %s: every tet was negatively oriented; all were flipped\n",
                  a.input.c_str());
-  const QualityReport before = ComputeQualityReport(s.mesh, s.threads);
-  s.rows.push_back({"before", before});
-  s.report["input"] = a.input;
-  s.report["output"] = a.output;
-  s.report["before"] = QualityJson(before);
+  report["input"] = a.input;
+  report["output"] = a.output;
+  report["before"] = nullptr;  // filled from the summary, first in the report
 
-  // The stages, in order: swapping first, smoothing after it.
-  // Once stopped, a stage still runs but stops at its first safe point,
-  // so the report lists every stage with its termination.
-  if (!swap_criteria.empty()) RunSwapStages(swap_criteria, a, s);
-  if (smooth) RunSmoothStage(smooth_options, s);
+  // The stages, in order: swapping first, smoothing after it, in each
+  // cycle. Once stopped, the cycle's remaining stages still run but stop at
+  // their first safe point, so the report lists each with its termination.
+  ImproveOptions options;
+  options.swap = swap_criteria;
+  options.swap_options.freeze_boundary = a.freeze_boundary;
+  options.smooth = smooth;
+  options.smooth_options = smooth_options;
+  options.cycles = a.cycles;
+  options.threads = ThreadCount(a);
+  options.stop = &stop;
+  const bool cycles = a.cycles > 1;
+  // Table rows name their cycle when there are several.
+  const auto label = [cycles](const std::string& stage, int k) {
+    return cycles ? stage + " (cycle " + std::to_string(k) + ")" : stage;
+  };
+  ImproveCallbacks callbacks;
+  callbacks.on_swap_stage = [&](int k, const ImproveSwapStage& stage) {
+    PrintSwapStage(stage);
+    rows.push_back({label(std::string("swap ") + ToString(stage.summary.criterion), k), stage.quality});
+  };
+  callbacks.on_smooth_pass = [&](int, const SmoothPassStats& p) {
+    std::fprintf(stderr, "%s\n", SmoothPassLine(smooth_options.spec, smooth_options.passes, p).c_str());
+  };
+  callbacks.on_smooth = [&](int k, const SmoothSummary& summary) {
+    std::fprintf(stderr, "tetopt: smooth %s: %s after %zu passes, %d interior vertices, %.4f s\n",
+                 ToString(smooth_options.spec).c_str(), ToString(summary.termination), summary.passes.size(),
+                 summary.interior_vertices, summary.seconds);
+    rows.push_back({label("smooth " + ToString(smooth_options.spec), k), summary.after});
+  };
+  const ImproveSummary improved = ImproveMesh(mesh, options, callbacks);
+  report["before"] = QualityJson(improved.before);
+  rows.insert(rows.begin(), {"before", improved.before});
+  if (!cycles) {
+    const ImproveCycle& only = improved.cycles.front();
+    if (!swap_criteria.empty()) report["swap"] = SwapJson(only.swap_stages, a.freeze_boundary);
+    if (only.smoothed) report["smooth"] = SmoothReportJson(smooth_options, only.smooth);
+  } else {
+    Json list = Json::array();
+    for (const ImproveCycle& c : improved.cycles) {
+      Json j;
+      j["cycle"] = c.cycle;
+      if (!swap_criteria.empty()) j["swap"] = SwapJson(c.swap_stages, a.freeze_boundary);
+      if (c.smoothed) j["smooth"] = SmoothReportJson(smooth_options, c.smooth);
+      j["after"] = QualityJson(c.after);
+      j["worst_end_angle"] = WorstEndAngle(c.after);
+      list.push_back(std::move(j));
+    }
+    Json j;
+    j["requested"] = a.cycles;
+    j["termination"] = ToString(improved.termination);
+    j["kept_cycle"] = improved.kept_cycle;
+    j["list"] = std::move(list);
+    report["cycles"] = std::move(j);
+    std::fprintf(stderr, "tetopt: %zu cycles, %s; kept the mesh of cycle %d (worst angle from either end %.4g deg)\n",
+                 improved.cycles.size(), ToString(improved.termination), improved.kept_cycle,
+                 WorstEndAngle(improved.after));
+  }
   // A Ctrl-C after the last safe point still counts: the user asked to stop.
   StopReason reason = stop.reason();
   if (reason == StopReason::kNone && interrupt.Interrupted()) reason = StopReason::kInterrupted;
 
-  const QualityReport after = ComputeQualityReport(s.mesh, s.threads);
-  s.report["after"] = QualityJson(after);
-  s.report["limits"] = LimitsJson(a, reason, stop);
+  const QualityReport& after = improved.after;
+  report["after"] = QualityJson(after);
+  report["limits"] = LimitsJson(a, reason, stop);
   const bool write = reason != StopReason::kInterrupted || a.on_interrupt == "save";
-  if (write) WriteMesh(s.mesh, a.output);
+  if (write) WriteMesh(mesh, a.output);
   PrintStopped(a, reason, stop);
   if (write) {
     if (json_to_stdout) {
-      std::printf("%s\n", s.report.dump(2).c_str());
+      std::printf("%s\n", report.dump(2).c_str());
     } else {
-      if (!a.json.empty()) WriteFileAtomically(a.json, s.report.dump(2) + "\n");
+      if (!a.json.empty()) WriteFileAtomically(a.json, report.dump(2) + "\n");
       std::printf("%s\n", QualityTableHeader().c_str());
-      for (const QualityRow& row : s.rows) std::printf("%s\n", QualityTableRow(row.label, row.report).c_str());
+      for (const QualityRow& row : rows) std::printf("%s\n", QualityTableRow(row.label, row.report).c_str());
       std::printf("%s\n", QualityTableRow("after", after).c_str());
     }
   }
@@ -296,6 +322,10 @@ void RegisterImprove(CLI::App& app) {
                   "Stop smoothing when a pass raises the criterion's minimum by less than this "
                   "(criterion units, radians for angles; default: never)");
   cmd->add_option("--sharpness", args->smoothing.sharpness, "Soft-minimum sharpness p of ceres:<criterion>")
+      ->capture_default_str();
+  cmd->add_option("--cycles", args->cycles,
+                  "Swap-then-smooth cycles; with more than one, the best mesh of all cycles (by the worst "
+                  "angle from either end) is written")
       ->capture_default_str();
   cmd->add_option("--element", args->element, kElementOptionHelp);
   cmd->add_option("--threads", args->threads,

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "mesh/histogram_svg.h"
+#include "mesh/swap_report.h"
 #include "mesh/xml_escape.h"
 
 namespace tetopt {
@@ -245,20 +246,6 @@ std::string GridSvg(const StudySummary& s, const StudyTable& t, bool log_scale) 
 
 // ---- JSON ------------------------------------------------------------------
 
-Json SwapStageJson(const SwapStageSummary& st) {
-  Json swaps;
-  for (int k = 0; k < kNumFlipKinds; ++k) swaps[ToString(static_cast<FlipKind>(k))] = st.swaps[k];
-  Json j;
-  j["criterion"] = ToString(st.criterion);
-  j["swaps"] = std::move(swaps);
-  j["total_swaps"] = st.TotalSwaps();
-  j["passes"] = st.passes;
-  j["faces_tried"] = st.faces_tried;
-  j["seconds"] = st.seconds;
-  j["termination"] = ToString(st.termination);
-  return j;
-}
-
 Json RunJson(const StudySummary& s, int mesh, int run) {
   const StudyRun& r = s.meshes[mesh].runs[run];
   Json j;
@@ -269,7 +256,7 @@ Json RunJson(const StudySummary& s, int mesh, int run) {
   j["swap_seconds"] = r.swap_seconds;
   Json stages = Json::array();
   for (std::size_t k = 0; k < r.swap_stages.size(); ++k) {
-    Json st = SwapStageJson(r.swap_stages[k]);
+    Json st = Json::parse(SwapStageJson(r.swap_stages[k]));
     st["quality"] = QualityJson(r.swap_quality[k]);
     stages.push_back(std::move(st));
   }

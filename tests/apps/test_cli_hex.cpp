@@ -123,6 +123,7 @@ TEST_CASE("hex command errors are one line with exit status 2") {
        {"improve " + grid + " -o " + out + " --smooth opt:maxmin-sine",
         "improve " + grid + " -o " + out + " --smooth opt:maxmin-scaled-jacobian --opt-start mean",
         "improve " + grid + " -o " + out + " --swap insphere",
+        "improve " + grid + " -o " + out + " --smooth lap --cycles 2",
         "improve " + Bad("medit_hex_inverted.mesh") + " -o " + out + " --smooth lap",
         "improve " + Bad("medit_hexahedra.mesh") + " -o " + out + " --smooth lap",
         "quality " + grid + " --element tri",

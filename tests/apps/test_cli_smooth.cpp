@@ -93,6 +93,37 @@ TEST_CASE("improve --smooth writes the smoothing report and keeps stdout clean")
         Approx(s["after"]["min_dihedral"].get<double>()).epsilon(1e-9));
 }
 
+TEST_CASE("improve --cycles repeats swapping and smoothing and writes the best cycle's mesh") {
+  const fs::path dir = Scratch();
+  const std::string mesh = (dir / "rc.mesh").string();
+  const std::string out = (dir / "rc_out.mesh").string();
+  REQUIRE(Tetopt("generate rand2 --points 600 -o " + mesh).status == 0);
+  const Run r = Tetopt("improve " + mesh + " -o " + out +
+                       " --swap insphere,minmax --smooth opt:maxmin-sine --passes 3 --cycles 3 --json -");
+  REQUIRE(r.status == 0);
+  const Json report = Json::parse(r.out);
+  CHECK_FALSE(report.contains("swap"));
+  CHECK_FALSE(report.contains("smooth"));
+  const Json& cycles = report["cycles"];
+  CHECK(cycles["requested"] == 3);
+  REQUIRE(cycles["list"].size() == 3);
+  const int kept = cycles["kept_cycle"].get<int>();
+  REQUIRE(kept >= 1);
+  REQUIRE(kept <= 3);
+  for (const Json& c : cycles["list"]) {
+    CHECK(c["swap"]["sequence"].size() == 2);
+    CHECK(c["smooth"]["spec"] == "opt:maxmin-sine");
+    CHECK(c["after"]["inverted"] == 0);
+    CHECK(c["worst_end_angle"].get<double>() <= cycles["list"][kept - 1]["worst_end_angle"].get<double>());
+  }
+  CHECK(report["after"] == cycles["list"][kept - 1]["after"]);
+  const Run written = Tetopt("quality --json " + out);
+  REQUIRE(written.status == 0);
+  CHECK(Json::parse(written.out)["min_dihedral"].get<double>() ==
+        Approx(report["after"]["min_dihedral"].get<double>()).epsilon(1e-12));
+  CHECK_THAT(r.err, Catch::Contains("kept the mesh of cycle"));
+}
+
 TEST_CASE("improve --smooth rejects bad specs with a one-line error") {
   const fs::path dir = Scratch();
   const std::string mesh = (dir / "r.mesh").string();
@@ -100,6 +131,7 @@ TEST_CASE("improve --smooth rejects bad specs with a one-line error") {
   for (const char* bad : {"--smooth opt", "--smooth lap:maxmin-angle", "--smooth opt:bogus",
                           "--smooth opt:maxmin-sine --order sideways",
                           "--smooth opt:maxmin-sine --opt-start centroid",
+                          "--smooth opt:maxmin-sine --cycles 0",
                           "--smooth opt:maxmin-sine --passes -1",
                           "--smooth opt:maxmin-sine --threads -1"}) {
     const fs::path out = dir / "never.mesh";

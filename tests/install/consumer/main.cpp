@@ -1,12 +1,18 @@
-// Generates rand1 with the installed library and checks it is valid.
+// Generates rand1 with the installed library, improves it as the README's
+// library example does, and checks the result is valid and better.
 #include <cstdio>
 
-#include <tetopt/mesh/quality_report.h>
+#include <tetopt/mesh/improve.h>
 #include <tetopt/mesh/random_mesh.h>
 
 int main() {
-  const tetopt::TetMesh mesh = tetopt::GenerateRandomMesh({});
-  const tetopt::QualityReport q = tetopt::ComputeQualityReport(mesh);
-  std::printf("consumer: %d vertices, %d tets, min dihedral %.3f\n", q.vertices, q.tets, q.min_dihedral);
-  return (q.vertices == 1086 && q.inverted == 0 && mesh.CheckConsistency().empty()) ? 0 : 1;
+  tetopt::TetMesh mesh = tetopt::GenerateRandomMesh({});
+  tetopt::ImproveOptions options;
+  options.cycles = 2;
+  const tetopt::ImproveSummary s = tetopt::ImproveMesh(mesh, options);
+  std::printf("consumer: %d vertices, %d tets, min dihedral %.3f -> %.3f\n", s.after.vertices, s.after.tets,
+              s.before.min_dihedral, s.after.min_dihedral);
+  const bool ok = s.before.vertices == 1086 && s.after.inverted == 0 && mesh.CheckConsistency().empty() &&
+                  s.after.min_dihedral > s.before.min_dihedral;
+  return ok ? 0 : 1;
 }
