@@ -12,7 +12,9 @@ function(tetopt_add_test name)
   target_compile_definitions(${name} PRIVATE
     TETOPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     TETOPT_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data"
-    TETOPT_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+    TETOPT_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
+    $<$<BOOL:${TETOPT_SANITIZE}>:TETOPT_SANITIZED=1>)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   catch_discover_tests(${name} TEST_PREFIX "${name}:")
 endfunction()
 

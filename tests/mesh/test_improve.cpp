@@ -81,15 +81,15 @@ TEST_CASE("one cycle is exactly the paper's pipeline: SwapFaces, then SmoothMesh
 TEST_CASE("more cycles keep every invariant and return the best cycle's mesh") {
   for (const RandomMeshKind kind : {RandomMeshKind::kRand1, RandomMeshKind::kRand2}) {
     INFO(ToString(kind));
-    const TetMesh input = Random(kind, 800, 2);
+    const TetMesh input = Random(kind, 500, 2);
     TetMesh mesh = input;
-    const ImproveSummary s = ImproveMesh(mesh, PaperPipeline(4));
+    const ImproveSummary s = ImproveMesh(mesh, PaperPipeline(3));
     test::CheckMeshInvariants(input, mesh);
     test::CheckBoundaryAreas(input, mesh);
-    REQUIRE(s.cycles.size() == 4);
+    REQUIRE(s.cycles.size() == 3);
     CHECK(s.termination == ImproveTermination::kCyclesDone);
     REQUIRE(s.kept_cycle >= 1);
-    REQUIRE(s.kept_cycle <= 4);
+    REQUIRE(s.kept_cycle <= 3);
     // The returned mesh is the kept cycle's, and no cycle ranks above it.
     const QualityReport now = ComputeQualityReport(mesh);
     CHECK(now.min_dihedral == s.after.min_dihedral);

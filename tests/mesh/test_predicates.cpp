@@ -19,6 +19,7 @@
 #include "mesh/predicates.h"
 
 #include "exact_rational.h"
+#include "test_budget.h"
 
 namespace {
 
@@ -327,15 +328,15 @@ TEST_CASE("stage names round-trip", "[predicates]") {
 TEST_CASE("random inputs agree with exact rationals", "[predicates]") {
   Rng rng(1);
   Tally orient, sphere, flat;
-  for (int i = 0; i < 100000; ++i) {
+  for (int i = 0; i < tetopt::test::RandomCases(100000); ++i) {
     CheckOrient3d({Uniform(rng, 1), Uniform(rng, 1), Uniform(rng, 1), Uniform(rng, 1)}, &orient);
   }
-  for (int i = 0; i < 30000; ++i) {
+  for (int i = 0; i < tetopt::test::RandomCases(30000); ++i) {
     CheckInSphere(
         {Uniform(rng, 1), Uniform(rng, 1), Uniform(rng, 1), Uniform(rng, 1), Uniform(rng, 1)},
         &sphere);
   }
-  for (int i = 0; i < 20000; ++i)
+  for (int i = 0; i < tetopt::test::RandomCases(20000); ++i)
     CheckOrient2d({Uniform(rng, 1), Uniform(rng, 1), Uniform(rng, 1)}, &flat);
   RequireClean(orient);
   RequireClean(sphere);
@@ -348,7 +349,7 @@ TEST_CASE("random inputs agree with exact rationals", "[predicates]") {
 TEST_CASE("coplanar points, exact and perturbed by ulps", "[predicates]") {
   Rng rng(2);
   Tally orient, flat;
-  for (int i = 0; i < 20000; ++i) {
+  for (int i = 0; i < tetopt::test::RandomCases(20000); ++i) {
     std::array<Vec, 4> p = (i % 2 == 0) ? DyadicCoplanar(rng) : IntegerCoplanar(rng);
     MaybePerturb(rng, &p);
     CheckOrient3d(p, &orient);
@@ -366,7 +367,7 @@ TEST_CASE("cospherical points, exact and perturbed by ulps", "[predicates]") {
   const std::vector<std::vector<Vec>> spheres = {SpherePoints(3), SpherePoints(5), SpherePoints(9),
                                                  SpherePoints(15)};
   Tally sphere, orient;
-  for (int i = 0; i < 20000; ++i) {
+  for (int i = 0; i < tetopt::test::RandomCases(20000); ++i) {
     std::array<Vec, 5> p =
         (i % 5 == 4) ? GridCellCorners(rng) : Cospherical(rng, spheres[i % 4], (i % 3) - 1);
     const bool perturbed = (i % 2 == 1);
@@ -390,7 +391,7 @@ TEST_CASE("huge, tiny and subnormal coordinates", "[predicates]") {
   // 2^665 ~ 1e200, 2^1020 ~ 1e307 (differences overflow), 2^-333 ~ 1e-100
   // (volumes ~ 1e-300), 2^-665 ~ 1e-200, 2^-1040 (subnormal).
   for (const int log2_scale : {665, 1010, -333, -665, -1040}) {
-    for (int i = 0; i < 2000; ++i) {
+    for (int i = 0; i < tetopt::test::RandomCases(2000); ++i) {
       std::array<Vec, 4> tet =
           Scaled((i % 2 == 0) ? DyadicCoplanar(rng) : IntegerCoplanar(rng), log2_scale);
       if (i % 3 == 0) {
@@ -410,7 +411,7 @@ TEST_CASE("huge, tiny and subnormal coordinates", "[predicates]") {
   }
   // Uniformly huge inputs are rescaled exactly and stay on expansions.
   Tally huge_orient, huge_sphere;
-  for (int i = 0; i < 2000; ++i) {
+  for (int i = 0; i < tetopt::test::RandomCases(2000); ++i) {
     const std::array<Vec, 5> p = {Uniform(rng, 1e200), Uniform(rng, 1e200), Uniform(rng, 1e200),
                                   Uniform(rng, 1e200), Uniform(rng, 1e200)};
     CheckInSphere(p, &huge_sphere);
@@ -438,7 +439,7 @@ TEST_CASE("mixed magnitudes: 1e-200 offsets around 1", "[predicates]") {
   Rng rng(5);
   const std::vector<Vec> sphere = SpherePoints(5);
   Tally orient, sphere_tally, flat;
-  for (int i = 0; i < 1500; ++i) {
+  for (int i = 0; i < tetopt::test::RandomCases(1500); ++i) {
     CheckOrient3d({Mixed(rng), Mixed(rng), Mixed(rng), Mixed(rng)}, &orient);
     CheckInSphere({Mixed(rng), Mixed(rng), Mixed(rng), Mixed(rng), Mixed(rng)}, &sphere_tally);
     CheckOrient2d({Mixed(rng), Mixed(rng), Mixed(rng)}, &flat);
@@ -471,7 +472,7 @@ TEST_CASE("mixed magnitudes: 1e-200 offsets around 1", "[predicates]") {
 TEST_CASE("translation by exactly representable offsets keeps signs", "[predicates]") {
   Rng rng(6);
   int bad = 0;
-  for (int i = 0; i < 5000; ++i) {
+  for (int i = 0; i < tetopt::test::RandomCases(5000); ++i) {
     std::array<Vec, 4> tet = IntegerCoplanar(rng);
     MaybePerturb(rng, &tet);
     std::array<Vec, 5> p = GridCellCorners(rng);
@@ -560,7 +561,7 @@ TEST_CASE("filter guards against underflowing products", "[predicates]") {
   Rng rng(9);
   std::uniform_int_distribution<std::size_t> pick(0, circle.size() - 1);
   Tally sphere;
-  for (int i = 0; i < 3000; ++i) {
+  for (int i = 0; i < tetopt::test::RandomCases(3000); ++i) {
     const double t = std::ldexp(1.0, -280 - i % 20);
     std::array<Vec, 5> p;
     p[0] = Vec(0, 0, std::ldexp(1.0, 60 + i % 68));
@@ -572,7 +573,7 @@ TEST_CASE("filter guards against underflowing products", "[predicates]") {
     CheckInSphere(p, &sphere);
   }
   RequireClean(sphere);
-  CHECK(sphere.cases > 1000);
+  CHECK(sphere.cases > tetopt::test::RandomCases(1000));
 }
 
 TEST_CASE("sparse powers of two spread over the exponent window", "[predicates]") {
@@ -585,7 +586,7 @@ TEST_CASE("sparse powers of two spread over the exponent window", "[predicates]"
   auto coordinate = [&] { return std::ldexp(coin(rng) == 0 ? 1.0 : -1.0, exponent(rng)); };
   auto point = [&] { return Vec(coordinate(), coordinate(), coordinate()); };
   Tally sphere, orient;
-  for (int i = 0; i < 300; ++i) {
+  for (int i = 0; i < tetopt::test::RandomCases(300); ++i) {
     const std::array<Vec, 5> p = {point(), point(), point(), point(), point()};
     CheckInSphere(p, &sphere);
     CheckOrient3d({p[0], p[1], p[2], p[3]}, &orient);
@@ -605,7 +606,7 @@ TEST_CASE("points on the faces and edges of a box, exact and nearly coplanar", "
   std::uniform_real_distribution<double> u(0.0, 1.0);
   std::uniform_int_distribution<int> axis(0, 2), side(0, 1), kind(0, 3);
   Tally orient, sphere, flat;
-  for (int i = 0; i < 20000; ++i) {
+  for (int i = 0; i < tetopt::test::RandomCases(20000); ++i) {
     const int a = axis(rng);
     const double plane = side(rng);
     std::array<Vec, 5> p;

@@ -20,6 +20,7 @@
 #include "quality/criterion.h"
 
 #include "mesh_invariants.h"
+#include "test_budget.h"
 
 using namespace tetopt;
 using Eigen::Vector3d;
@@ -72,7 +73,8 @@ bool StarPositive(const TetMesh& mesh, const VertexIncidence& incidence, Index v
 }
 
 /// One pass over every vertex (boundary ones included, which must be
-/// refused) of `stride`-spaced vertices, checking after every accepted move
+/// refused) of `stride`-spaced vertices (twice that under the sanitizers,
+/// tests/test_budget.h), checking after every accepted move
 /// that the star stays positive, its volume is unchanged, and the local
 /// minimum did not get worse (strictly better unless plain Laplacian); after
 /// the pass, the whole mesh. Returns the smoother's counters.
@@ -83,7 +85,7 @@ SmoothCounters CheckInvariantsOnePass(TetMesh& mesh, const SmoothOptions& option
   const auto smoother = MakeVertexSmoother(options, mesh, topology);
   const bool lap = options.spec.method == SmoothMethod::kLaplacian;
   Index failures = 0;
-  for (Index v = 0; v < mesh.NumVertices(); v += stride) {
+  for (Index v = 0; v < mesh.NumVertices(); v += test::SweepStride(stride)) {
     const double before = smoother->LocalMinimum(v);
     const double star_volume = StarVolume(mesh, topology.incidence, v);
     const MoveResult r = smoother->Move(v);

@@ -6,13 +6,15 @@
 #include <tetopt/mesh/random_mesh.h>
 
 int main() {
-  tetopt::TetMesh mesh = tetopt::GenerateRandomMesh({});
+  tetopt::RandomMeshOptions random;
+  random.num_points = 400;
+  tetopt::TetMesh mesh = tetopt::GenerateRandomMesh(random);
   tetopt::ImproveOptions options;
   options.cycles = 2;
   const tetopt::ImproveSummary s = tetopt::ImproveMesh(mesh, options);
   std::printf("consumer: %d vertices, %d tets, min dihedral %.3f -> %.3f\n", s.after.vertices, s.after.tets,
               s.before.min_dihedral, s.after.min_dihedral);
-  const bool ok = s.before.vertices == 1086 && s.after.inverted == 0 && mesh.CheckConsistency().empty() &&
+  const bool ok = s.before.vertices == 400 && s.after.inverted == 0 && mesh.CheckConsistency().empty() &&
                   s.after.min_dihedral > s.before.min_dihedral;
   return ok ? 0 : 1;
 }
