@@ -45,8 +45,9 @@ if(TETOPT_BUILD_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "TETOPT_BUILD_FUZZ needs clang (libFuzzer), e.g. -DCMAKE_CXX_COMPILER=clang++")
   endif()
-  # Coverage instrumentation for the library; the fuzz targets link libFuzzer.
-  add_compile_options(-fsanitize=fuzzer-no-link)
+  # Coverage instrumentation goes to the readers (mesh/CMakeLists.txt) and
+  # the fuzz targets (fuzz/CMakeLists.txt) only, so that the sanitizer
+  # preset can build the fuzz targets beside the test suite at no cost to it.
 endif()
 
 add_subdirectory(minimax)

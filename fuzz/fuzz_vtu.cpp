@@ -12,5 +12,5 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   // No cell fields are written, so the triangle-to-tet map is not needed.
   return fuzz::FuzzReader(
       text, [](std::string_view t) { return ReadVtu("fuzz.vtu", t); },
-      [](const TetMesh& m) { return WriteVtu(MeshOutput{m.ToData(), {}}, {}); });
+      [](const TetMesh& m) { return WriteVtu(MeshOutput{m.ToData(), {}, {}}, {}); });
 }

@@ -2,6 +2,12 @@
 # algorithms that work on whole meshes. Uses minimax/ and quality/.
 file(GLOB TETOPT_MESH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(tetopt_mesh STATIC ${TETOPT_MESH_SOURCES})
+if(TETOPT_BUILD_FUZZ)
+  # libFuzzer's coverage guidance: the readers and the mesh builders they feed.
+  set_source_files_properties(io_gmsh.cpp io_medit.cpp io_tetgen.cpp io_vtk.cpp io_vtu.cpp mesh_io.cpp
+                              text_reader.cpp vtk_cells.cpp tet_mesh.cpp hex_mesh.cpp
+                              PROPERTIES COMPILE_OPTIONS -fsanitize=fuzzer-no-link)
+endif()
 add_library(tetopt::mesh ALIAS tetopt_mesh)
 set_target_properties(tetopt_mesh PROPERTIES EXPORT_NAME mesh)
 target_include_directories(tetopt_mesh PUBLIC

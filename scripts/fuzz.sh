@@ -1,12 +1,14 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets (the "fuzz" preset: clang, ASan + UBSan) in
 # ./build-fuzz and runs each for SECONDS (default 60), one after the other,
-# or TETOPT_FUZZ_JOBS (default 1) at a time.
+# or TETOPT_FUZZ_JOBS (default 1) at a time. TETOPT_FUZZ_BUILD_DIR=build-asan
+# with TETOPT_FUZZ_NO_BUILD=1 runs the targets that the "sanitize" preset
+# built beside the test suite (scripts/test.sh does that).
 #   scripts/fuzz.sh [SECONDS] [FORMAT...]     FORMAT: medit gmsh vtk vtu tetgen
 # Seeds come from tests/data and tests/data/bad; the grown corpus is kept in
-# build-fuzz/corpus/FORMAT for the next run. Any crash, leak, timeout or
+# BUILD_DIR/corpus/FORMAT for the next run. Any crash, leak, timeout or
 # out-of-memory fails the script; the input is saved as
-# build-fuzz/artifacts/FORMAT-crash-... (add it to tests/data/bad/).
+# BUILD_DIR/artifacts/FORMAT-crash-... (add it to tests/data/bad/).
 # TETOPT_FUZZ_NO_BUILD=1 skips the build (for runs after a build made elsewhere).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -23,7 +25,7 @@ if [ "${TETOPT_FUZZ_NO_BUILD:-0}" != 1 ]; then
 fi
 
 data=tests/data
-out=build-fuzz
+out=${TETOPT_FUZZ_BUILD_DIR:-build-fuzz}
 
 # Writes the seed inputs of one format into directory $2.
 make_seeds() {

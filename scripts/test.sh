@@ -3,8 +3,9 @@
 #  1. installs the packages (unless TETOPT_SKIP_SETUP=1);
 #  2. builds everything in ./build (Release) and runs every test through CTest;
 #  3. builds the suite again with clang, AddressSanitizer and
-#     UndefinedBehaviorSanitizer in ./build-asan and runs every test there
-#     (scripts/test_sanitize.sh; TETOPT_SKIP_SANITIZE=1 skips it);
+#     UndefinedBehaviorSanitizer in ./build-asan, with the fuzz targets, and
+#     runs every test there (scripts/test_sanitize.sh; TETOPT_SKIP_SANITIZE=1
+#     skips it);
 #  4. fuzzes each reader for 60 s, two targets at a time (scripts/fuzz.sh;
 #     TETOPT_SKIP_FUZZ=1 skips it).
 # On a 2-core machine steps 1-2, 3 and 4 took about 7, 12 and 6 minutes
@@ -15,5 +16,12 @@ if [ "${TETOPT_SKIP_SETUP:-0}" != 1 ]; then bash scripts/setup.sh; fi
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j"$(nproc)"
 (cd build && ctest --output-on-failure -j"$(nproc)" --timeout 900)
-if [ "${TETOPT_SKIP_SANITIZE:-0}" != 1 ]; then bash scripts/test_sanitize.sh; fi
-if [ "${TETOPT_SKIP_FUZZ:-0}" != 1 ]; then TETOPT_FUZZ_JOBS=2 bash scripts/fuzz.sh 60; fi
+if [ "${TETOPT_SKIP_SANITIZE:-0}" != 1 ]; then
+  bash scripts/test_sanitize.sh
+  # The sanitizer build made the fuzz targets too.
+  if [ "${TETOPT_SKIP_FUZZ:-0}" != 1 ]; then
+    TETOPT_FUZZ_BUILD_DIR=build-asan TETOPT_FUZZ_NO_BUILD=1 TETOPT_FUZZ_JOBS=2 bash scripts/fuzz.sh 60
+  fi
+elif [ "${TETOPT_SKIP_FUZZ:-0}" != 1 ]; then
+  TETOPT_FUZZ_JOBS=2 bash scripts/fuzz.sh 60
+fi
