@@ -17,20 +17,22 @@ struct GenerateArgs {
   double snap = 0.0;
   int n = HexGridOptions{}.n;
   double perturb = HexGridOptions{}.perturb;
+  double bend = HexGridOptions{}.bend;
 };
 
 void RunHexGrid(const GenerateArgs& a) {
   HexGridOptions o;
   o.n = a.n;
   o.perturb = a.perturb;
+  o.bend = a.bend;
   o.seed = a.seed;
   HexGridSummary s;
   const HexMesh mesh = GenerateHexGrid(o, &s);
   WriteMesh(mesh, a.output);
   std::fprintf(stderr,
-               "tetopt: generated hexgrid: %d vertices, %d hexes (n %d, perturb %g), %lld interior vertices, "
+               "tetopt: generated hexgrid: %d vertices, %d hexes (n %d, perturb %g, bend %g), %lld interior vertices, "
                "%lld displacements redrawn, %lld left on the grid\n",
-               mesh.NumVertices(), mesh.NumHexes(), o.n, o.perturb, static_cast<long long>(s.interior_vertices),
+               mesh.NumVertices(), mesh.NumHexes(), o.n, o.perturb, o.bend, static_cast<long long>(s.interior_vertices),
                static_cast<long long>(s.redraws), static_cast<long long>(s.unmoved));
 }
 
@@ -67,6 +69,10 @@ void RegisterGenerate(CLI::App& app) {
   cmd->add_option("--perturb", args->perturb,
                   "hexgrid: interior vertices move by up to this times the spacing in each coordinate "
                   "(uniform; a move that would invert a corner is drawn again)")
+      ->capture_default_str();
+  cmd->add_option("--bend", args->bend,
+                  "hexgrid: bend the grid around the z axis into an annulus sector 0.5 <= r <= 1.5 "
+                  "spanning this many quarter turns (0: the unit cube, at most 1)")
       ->capture_default_str();
   cmd->callback([args] { RunGenerate(*args); });
 }

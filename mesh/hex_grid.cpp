@@ -1,5 +1,7 @@
 #include "mesh/hex_grid.h"
 
+#include <cmath>
+#include <numbers>
 #include <random>
 #include <string>
 
@@ -37,6 +39,8 @@ HexMesh GenerateHexGrid(const HexGridOptions& o, HexGridSummary* summary) {
   if (o.n < 1 || o.n > 1000) throw Error("hexgrid: --n must be in [1, 1000], got " + std::to_string(o.n));
   if (!(o.perturb >= 0.0 && o.perturb < 0.5))
     throw Error("hexgrid: --perturb must be in [0, 0.5), got " + std::to_string(o.perturb));
+  if (!(o.bend >= 0.0 && o.bend <= 1.0))
+    throw Error("hexgrid: --bend must be in [0, 1], got " + std::to_string(o.bend));
   HexGridSummary local;
   HexGridSummary& s = summary ? *summary : local;
   s = HexGridSummary{};
@@ -47,7 +51,14 @@ HexMesh GenerateHexGrid(const HexGridOptions& o, HexGridSummary* summary) {
   d.points.resize(static_cast<std::size_t>(n + 1) * (n + 1) * (n + 1));
   for (int k = 0; k <= n; ++k)
     for (int j = 0; j <= n; ++j)
-      for (int i = 0; i <= n; ++i) d.points[g.Vertex(i, j, k)] = Eigen::Vector3d(i * h, j * h, k * h);
+      for (int i = 0; i <= n; ++i) {
+        Eigen::Vector3d p(i * h, j * h, k * h);
+        if (o.bend > 0.0) {
+          const double r = 0.5 + p.x(), t = o.bend * (std::numbers::pi / 2) * p.y();
+          p = Eigen::Vector3d(r * std::cos(t), r * std::sin(t), p.z());
+        }
+        d.points[g.Vertex(i, j, k)] = p;
+      }
   d.hexes.resize(static_cast<std::size_t>(n) * n * n);
   for (int k = 0; k < n; ++k)
     for (int j = 0; j < n; ++j)

@@ -1,5 +1,6 @@
-// A perturbed structured hex grid in the unit cube: the test mesh of hex
-// smoothing (`tetopt generate hexgrid`).
+// A perturbed structured hex grid in the unit cube, or bent into a sector
+// of an annulus: the test meshes of hex smoothing (`tetopt generate
+// hexgrid`).
 #pragma once
 
 #include <cstdint>
@@ -15,6 +16,11 @@ struct HexGridOptions {
   /// [-perturb, perturb] (a cube of half-width perturb * h). Boundary
   /// vertices stay on the grid. 0 gives the regular grid.
   double perturb = 0.0;
+  /// 0: the unit cube. In (0, 1]: the grid is first bent around the z axis,
+  /// (x, y, z) -> (r cos t, r sin t, z) with r = 0.5 + x and t = bend * (pi / 2) * y:
+  /// a sector of the annulus 0.5 <= r <= 1.5 spanning `bend` quarter turns.
+  /// There the Laplacian fixed point is no longer the bent regular grid.
+  double bend = 0.0;
   /// Random seed (same seed, same mesh).
   std::uint64_t seed = 1;
   /// Draws per vertex: a displacement that would give a corner of a hex
@@ -32,7 +38,7 @@ struct HexGridSummary {
 /// Generates the grid. Vertices are visited in index order (x fastest, then
 /// y, then z), so the mesh is valid by construction: every hex has positive
 /// corner Jacobians. Boundary quads carry no tags. Throws tetopt::Error for
-/// n < 1, n > 1000, or perturb outside [0, 0.5).
+/// n < 1, n > 1000, perturb outside [0, 0.5), or bend outside [0, 1].
 HexMesh GenerateHexGrid(const HexGridOptions& options, HexGridSummary* summary = nullptr);
 
 }  // namespace tetopt

@@ -127,7 +127,8 @@ TEST_CASE("hex command errors are one line with exit status 2") {
         "improve " + Bad("medit_hex_inverted.mesh") + " -o " + out + " --smooth lap",
         "improve " + Bad("medit_hexahedra.mesh") + " -o " + out + " --smooth lap",
         "quality " + grid + " --element tri",
-        "generate hexgrid --n 0 -o " + out}) {
+        "generate hexgrid --n 0 -o " + out,
+        "generate hexgrid --n 3 --bend 1.5 -o " + out}) {
     INFO(args);
     fs::remove(out);
     const Run r = Tetopt(args);

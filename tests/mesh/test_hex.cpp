@@ -341,6 +341,35 @@ TEST_CASE("hex smoothers on a perturbed grid: lap recovers the grid, opt and sma
   CHECK(opt_condition.min_scaled_jacobian > initial_min + 0.2);
 }
 
+// Bent into an annulus sector, the grid is no longer lap's fixed point:
+// lap stops short of the bent regular grid, and opt, run after lap, closes
+// most of the gap (docs/HEX.md has the 20^3 figures).
+TEST_CASE("on a bent grid, opt after lap clearly beats lap") {
+  HexGridOptions g;
+  g.n = 8;
+  g.perturb = 0.4;
+  g.bend = 1.0;
+  const HexMesh initial = GenerateHexGrid(g);
+  HexGridOptions regular = g;
+  regular.perturb = 0.0;
+  const double bent_grid = ComputeQualityReport(GenerateHexGrid(regular)).min_scaled_jacobian;
+  HexMesh m = initial;
+  HexSmoothOptions o;
+  REQUIRE(FromString("lap", &o.spec));
+  const double lap = SmoothMesh(m, o).after.min_scaled_jacobian;
+  REQUIRE(FromString("opt:maxmin-scaled-jacobian", &o.spec));
+  const HexSmoothSummary s = SmoothMesh(m, o);
+  INFO("bent regular grid " << bent_grid << ", lap " << lap << ", lap then opt " << s.after.min_scaled_jacobian);
+  CHECK(lap < bent_grid - 0.03);
+  CHECK(s.after.min_scaled_jacobian > lap + 0.02);
+  CHECK(s.after.inverted == 0);
+  for (std::size_t p = 1; p < s.passes.size(); ++p)
+    CHECK(s.passes[p].criterion_minimum >= s.passes[p - 1].criterion_minimum);
+  const auto flags = m.BoundaryVertexFlags();
+  for (Index v = 0; v < m.NumVertices(); ++v)
+    if (flags[v]) CHECK(m.Point(v) == initial.Point(v));
+}
+
 TEST_CASE("hex smoothing specs parse only the hex criterion") {
   HexSmoothSpec spec;
   CHECK(FromString("opt:maxmin-scaled-jacobian", &spec));
