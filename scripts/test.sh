@@ -8,8 +8,9 @@
 #     skips it);
 #  4. fuzzes each reader for 60 s, two targets at a time (scripts/fuzz.sh;
 #     TETOPT_SKIP_FUZZ=1 skips it).
-# On a 2-core machine steps 1-2, 3 and 4 took about 7, 12 and 6 minutes
-# (a clean clone with the packages already installed, 25.5 min in all).
+# On a 2-core machine a clean clone with the packages already installed
+# took 1446 s (24.1 min) in all: Release build and 267 tests (45 s), the
+# sanitizer build with the fuzz targets and 266 tests (253 s), fuzzing 3 min.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 if [ "${TETOPT_SKIP_SETUP:-0}" != 1 ]; then bash scripts/setup.sh; fi
