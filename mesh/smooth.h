@@ -85,7 +85,7 @@ using HexSmoothPassCallback = std::function<void(const HexSmoothPassStats&)>;
 /// options.passes or options.threads is negative.
 SmoothSummary SmoothMesh(TetMesh& mesh, const SmoothOptions& options,
                          const SmoothPassCallback& on_pass = {});
-/// The same for a hex mesh (lap, smartlap / opt / ceres:maxmin-scaled-jacobian).
+/// The same for a hex mesh (lap, or smartlap / opt / ceres with a hex criterion).
 HexSmoothSummary SmoothMesh(HexMesh& mesh, const HexSmoothOptions& options,
                             const HexSmoothPassCallback& on_pass = {});
 

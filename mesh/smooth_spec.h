@@ -1,6 +1,7 @@
 // What to smooth with: a method and the criterion it serves, as the CLI
 // spells it ("lap", "smartlap:<criterion>", "opt:<criterion>",
-// "ceres:<criterion>"), plus the order in which a pass visits vertices.
+// "ceres:<criterion>"), plus the order in which a pass visits vertices and
+// where an opt solve starts.
 // The spec is a template over the criterion type: quality::Criterion for
 // tet meshes (SmoothSpec), quality::HexCriterion for hex meshes
 // (HexSmoothSpec).
