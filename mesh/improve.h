@@ -70,7 +70,7 @@ struct ImproveSummary {
   ImproveTermination termination = ImproveTermination::kCyclesDone;
   std::vector<ImproveCycle> cycles;
   /// The cycle whose mesh was returned (1-based). With one cycle it is 1;
-  /// with more, the best by ImproveRank, which may be an earlier one.
+  /// with more, the best by ImproveRankBetter, which may be an earlier one.
   int kept_cycle = 1;
   QualityReport before;
   QualityReport after;  ///< the returned mesh

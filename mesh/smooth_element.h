@@ -17,7 +17,6 @@
 // the summary are shared.
 #pragma once
 
-#include <algorithm>
 #include <span>
 
 #include "mesh/fixed_hex_floor.h"
@@ -84,10 +83,7 @@ struct HexElement {
   static std::span<const Index> CellVertices(const Mesh& mesh, Index h) { return mesh.HexVertices(h); }
   /// The smallest corner value of the criterion on hex h.
   static double CellQuality(const Mesh& mesh, Index h, Criterion criterion) {
-    if (criterion == Criterion::kMaxMinScaledJacobian) return HexMinScaledJacobian(mesh, h);
-    double values[8];
-    quality::HexCornerInverseConditions(mesh.HexPoints(h), values);
-    return *std::min_element(values, values + 8);
+    return quality::HexCriterionQuality(criterion, mesh.HexPoints(h));
   }
   static Floor ComputeFloor(const Mesh& mesh, std::span<const char> boundary) {
     return ComputeFixedHexFloor(mesh, boundary);

@@ -1,9 +1,12 @@
 // The named optimization criteria of hex-mesh smoothing, the hex
 // counterpart of Criterion (quality/criterion.h), both served by
-// HexVertexPatch (quality/hex_patch.h).
+// HexVertexPatch (quality/hex_patch.h), and a hex's quality by each.
 #pragma once
 
+#include <algorithm>
 #include <string_view>
+
+#include "quality/hex_corner.h"
 
 namespace tetopt::quality {
 
@@ -31,6 +34,34 @@ constexpr bool FromString(std::string_view name, HexCriterion* criterion) {
     }
   }
   return false;
+}
+
+/// The criterion's value at one corner, from the corner's edge vectors.
+inline double HexCornerCriterionValue(HexCriterion criterion, const Eigen::Vector3d& e0,
+                                      const Eigen::Vector3d& e1, const Eigen::Vector3d& e2) {
+  return criterion == HexCriterion::kMaxMinScaledJacobian ? CornerScaledJacobian::Value(e0, e1, e2)
+                                                          : CornerInverseCondition::Value(e0, e1, e2);
+}
+
+/// The same with the partials d[i] = d value / d e_i.
+inline double HexCornerCriterionValueAndPartials(HexCriterion criterion, const Eigen::Vector3d& e0,
+                                                 const Eigen::Vector3d& e1, const Eigen::Vector3d& e2,
+                                                 Eigen::Vector3d* d) {
+  return criterion == HexCriterion::kMaxMinScaledJacobian
+             ? CornerScaledJacobian::ValueAndPartials(e0, e1, e2, d)
+             : CornerInverseCondition::ValueAndPartials(e0, e1, e2, d);
+}
+
+/// The smallest value of the criterion over the 8 corners of a hex (larger
+/// is better), the hex counterpart of TetCriterionQuality.
+inline double HexCriterionQuality(HexCriterion criterion, const Hex& hex) {
+  double values[8];
+  if (criterion == HexCriterion::kMaxMinScaledJacobian) {
+    HexCornerScaledJacobians(hex, values);
+  } else {
+    HexCornerInverseConditions(hex, values);
+  }
+  return *std::min_element(values, values + 8);
 }
 
 }  // namespace tetopt::quality

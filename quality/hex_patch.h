@@ -102,15 +102,9 @@ class HexVertexPatch {
   }
 
  private:
-  double CornerValue(const Vector* e) const {
-    return criterion_ == HexCriterion::kMaxMinScaledJacobian
-               ? CornerScaledJacobian::Value(e[0], e[1], e[2])
-               : CornerInverseCondition::Value(e[0], e[1], e[2]);
-  }
+  double CornerValue(const Vector* e) const { return HexCornerCriterionValue(criterion_, e[0], e[1], e[2]); }
   double CornerValueAndPartials(const Vector* e, Vector* d) const {
-    return criterion_ == HexCriterion::kMaxMinScaledJacobian
-               ? CornerScaledJacobian::ValueAndPartials(e[0], e[1], e[2], d)
-               : CornerInverseCondition::ValueAndPartials(e[0], e[1], e[2], d);
+    return HexCornerCriterionValueAndPartials(criterion_, e[0], e[1], e[2], d);
   }
 
   static int DependentCorner(const HexAroundVertex& hex, int j) {
