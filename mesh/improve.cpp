@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 
+#include "mesh/enum_names.h"
 #include "mesh/error.h"
 
 namespace tetopt {
@@ -19,14 +20,9 @@ const char* ToString(ImproveTermination termination) {
 }
 
 bool FromString(std::string_view name, ImproveTermination* termination) {
-  for (ImproveTermination t :
-       {ImproveTermination::kCyclesDone, ImproveTermination::kConverged, ImproveTermination::kStopped}) {
-    if (name == ToString(t)) {
-      *termination = t;
-      return true;
-    }
-  }
-  return false;
+  return FromStringAmong(
+      name, {ImproveTermination::kCyclesDone, ImproveTermination::kConverged, ImproveTermination::kStopped},
+      termination);
 }
 
 double WorstEndAngle(const QualityReport& report) {

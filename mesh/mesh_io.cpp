@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "mesh/atomic_file.h"
+#include "mesh/enum_names.h"
 #include "mesh/error.h"
 #include "mesh/mesh_formats.h"
 #include "mesh/text_reader.h"
@@ -95,14 +96,10 @@ const char* ToString(MeshFormat format) {
 }
 
 bool FromString(std::string_view name, MeshFormat* format) {
-  for (MeshFormat f : {MeshFormat::kMedit, MeshFormat::kGmsh22, MeshFormat::kGmsh41, MeshFormat::kVtkLegacy,
-                       MeshFormat::kVtu, MeshFormat::kTetGen}) {
-    if (name == ToString(f)) {
-      *format = f;
-      return true;
-    }
-  }
-  return false;
+  return FromStringAmong(name,
+                         {MeshFormat::kMedit, MeshFormat::kGmsh22, MeshFormat::kGmsh41,
+                          MeshFormat::kVtkLegacy, MeshFormat::kVtu, MeshFormat::kTetGen},
+                         format);
 }
 
 MeshFormat FormatFromPath(const std::string& path) {
@@ -134,13 +131,7 @@ MeshData ReadMeshData(const std::string& path) {
 const char* ToString(ElementKind kind) { return kind == ElementKind::kHex ? "hex" : "tet"; }
 
 bool FromString(std::string_view name, ElementKind* kind) {
-  for (ElementKind k : {ElementKind::kTet, ElementKind::kHex}) {
-    if (name == ToString(k)) {
-      *kind = k;
-      return true;
-    }
-  }
-  return false;
+  return FromStringAmong(name, {ElementKind::kTet, ElementKind::kHex}, kind);
 }
 
 ElementKind SelectElementKind(const MeshData& data, std::optional<ElementKind> choice,

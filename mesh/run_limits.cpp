@@ -8,6 +8,8 @@
 #include <cstdlib>
 #include <utility>
 
+#include "mesh/enum_names.h"
+
 namespace tetopt {
 namespace {
 
@@ -42,14 +44,9 @@ const char* ToString(StopReason reason) {
 }
 
 bool FromString(std::string_view name, StopReason* reason) {
-  for (const StopReason r :
-       {StopReason::kNone, StopReason::kTimeLimit, StopReason::kMemoryLimit, StopReason::kInterrupted}) {
-    if (name == ToString(r)) {
-      *reason = r;
-      return true;
-    }
-  }
-  return false;
+  return FromStringAmong(
+      name, {StopReason::kNone, StopReason::kTimeLimit, StopReason::kMemoryLimit, StopReason::kInterrupted},
+      reason);
 }
 
 StopCheck::StopCheck(RunLimits limits)

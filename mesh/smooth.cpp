@@ -6,6 +6,7 @@
 #include <memory>
 #include <string>
 
+#include "mesh/enum_names.h"
 #include "mesh/error.h"
 #include "mesh/parallel_for.h"
 #include "mesh/smooth_schedule.h"
@@ -24,14 +25,10 @@ const char* ToString(SmoothTermination termination) {
 }
 
 bool FromString(std::string_view name, SmoothTermination* termination) {
-  for (SmoothTermination t : {SmoothTermination::kPassesDone, SmoothTermination::kConverged,
-                              SmoothTermination::kNothingToMove, SmoothTermination::kStopped}) {
-    if (name == ToString(t)) {
-      *termination = t;
-      return true;
-    }
-  }
-  return false;
+  return FromStringAmong(name,
+                         {SmoothTermination::kPassesDone, SmoothTermination::kConverged,
+                          SmoothTermination::kNothingToMove, SmoothTermination::kStopped},
+                         termination);
 }
 
 namespace {

@@ -1,5 +1,7 @@
 #include "mesh/smooth_spec.h"
 
+#include "mesh/enum_names.h"
+
 namespace tetopt {
 
 const char* ToString(SmoothMethod method) {
@@ -13,14 +15,10 @@ const char* ToString(SmoothMethod method) {
 }
 
 bool FromString(std::string_view name, SmoothMethod* method) {
-  for (SmoothMethod m : {SmoothMethod::kLaplacian, SmoothMethod::kSmartLaplacian,
-                         SmoothMethod::kOptimize, SmoothMethod::kCeres}) {
-    if (name == ToString(m)) {
-      *method = m;
-      return true;
-    }
-  }
-  return false;
+  return FromStringAmong(name,
+                         {SmoothMethod::kLaplacian, SmoothMethod::kSmartLaplacian, SmoothMethod::kOptimize,
+                          SmoothMethod::kCeres},
+                         method);
 }
 
 namespace {
@@ -63,13 +61,7 @@ const char* ToString(SmoothOrder order) {
 }
 
 bool FromString(std::string_view name, SmoothOrder* order) {
-  for (SmoothOrder o : {SmoothOrder::kMeshOrder, SmoothOrder::kWorstFirst}) {
-    if (name == ToString(o)) {
-      *order = o;
-      return true;
-    }
-  }
-  return false;
+  return FromStringAmong(name, {SmoothOrder::kMeshOrder, SmoothOrder::kWorstFirst}, order);
 }
 
 const char* ToString(OptStart start) {
@@ -81,13 +73,7 @@ const char* ToString(OptStart start) {
 }
 
 bool FromString(std::string_view name, OptStart* start) {
-  for (OptStart s : {OptStart::kCurrent, OptStart::kLaplacian}) {
-    if (name == ToString(s)) {
-      *start = s;
-      return true;
-    }
-  }
-  return false;
+  return FromStringAmong(name, {OptStart::kCurrent, OptStart::kLaplacian}, start);
 }
 
 }  // namespace tetopt

@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "mesh/constrained_faces.h"
+#include "mesh/enum_names.h"
 
 namespace tetopt {
 namespace {
@@ -166,14 +167,9 @@ const char* ToString(SwapTermination termination) {
 }
 
 bool FromString(std::string_view name, SwapTermination* termination) {
-  for (const SwapTermination t :
-       {SwapTermination::kConverged, SwapTermination::kSwapLimit, SwapTermination::kStopped}) {
-    if (name == ToString(t)) {
-      *termination = t;
-      return true;
-    }
-  }
-  return false;
+  return FromStringAmong(
+      name, {SwapTermination::kConverged, SwapTermination::kSwapLimit, SwapTermination::kStopped},
+      termination);
 }
 
 std::int64_t SwapStageSummary::TotalSwaps() const {

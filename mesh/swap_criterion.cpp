@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "mesh/enum_names.h"
 #include "mesh/max_dihedral.h"
 #include "mesh/predicates.h"
 
@@ -16,13 +17,7 @@ const char* ToString(SwapCriterion criterion) {
 }
 
 bool FromString(std::string_view name, SwapCriterion* criterion) {
-  for (const SwapCriterion c : {SwapCriterion::kInSphere, SwapCriterion::kMinMax}) {
-    if (name == ToString(c)) {
-      *criterion = c;
-      return true;
-    }
-  }
-  return false;
+  return FromStringAmong(name, {SwapCriterion::kInSphere, SwapCriterion::kMinMax}, criterion);
 }
 
 double TetMaxDihedralKey(const TetMesh& mesh, Index t) {
