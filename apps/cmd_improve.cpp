@@ -42,6 +42,8 @@ struct ImproveArgs {
   std::string input, output;
   std::string swap;  ///< comma-separated criteria, e.g. "insphere,minmax"; empty: no swapping
   bool freeze_boundary = false;
+  bool allow_worse = false;  ///< --allow-worse: the paper's methods as published, no never-worse rule
+  CoplanarRules coplanar;  ///< --coplanar-tolerance, --volume-budget
   std::string json;  ///< report path, "-" for stdout, empty for none
   SmoothArgs smoothing;
   std::string element;  ///< "tet", "hex" or empty (the file's type)
@@ -112,6 +114,57 @@ Json SwapJson(const std::vector<ImproveSwapStage>& stages, bool freeze_boundary)
   swap["seconds"] = seconds;
   swap["termination"] = ToString(termination);
   return swap;
+}
+
+// The report's "written" object: which stage's mesh went to the output,
+// and whether the never-worse rule chose it over the pipeline's result.
+Json WrittenJson(const ImproveSummary& s) {
+  Json j;
+  j["cycle"] = s.written.cycle;
+  j["stage"] = s.written.stage;
+  j["fell_back"] = s.fell_back;
+  if (s.fell_back) {
+    j["reason"] = "the pipeline's result is worse than the input";
+    j["result_min_dihedral"] = s.result.min_dihedral;
+    j["result_max_dihedral"] = s.result.max_dihedral;
+  }
+  return j;
+}
+
+// The report's "regressions": every stage whose mesh has a smaller
+// minimum or larger maximum dihedral angle than the mesh it started from.
+Json RegressionsJson(const ImproveSummary& s) {
+  Json list = Json::array();
+  for (const ImproveRegression& r : s.regressions) {
+    Json j;
+    j["cycle"] = r.stage.cycle;
+    j["stage"] = r.stage.stage;
+    j["min_dihedral_before"] = r.min_before;
+    j["max_dihedral_before"] = r.max_before;
+    j["min_dihedral_after"] = r.min_after;
+    j["max_dihedral_after"] = r.max_after;
+    list.push_back(std::move(j));
+  }
+  return list;
+}
+
+// The report's "boundary" object: the swaps of nearly planar boundary
+// quadrilaterals and the domain volume they changed.
+Json BoundaryJson(const ImproveArgs& a, const ImproveSummary& s) {
+  Json j;
+  j["coplanar_tolerance"] = a.coplanar.tolerance;
+  j["volume_budget_relative"] = a.coplanar.volume_budget;
+  const double reference = s.before.volume;
+  j["volume_budget"] = s.volume_budget;
+  j["volume_change"] = s.volume_change;
+  j["volume_change_relative"] = reference != 0.0 ? s.volume_change / reference : 0.0;
+  std::int64_t near = 0;
+  for (const ImproveCycle& c : s.cycles)
+    for (const ImproveSwapStage& st : c.swap_stages) near += st.summary.near_coplanar_swaps;
+  j["near_coplanar_swaps"] = near;
+  j["facets"] = s.facets;
+  j["planar_facets"] = s.planar_facets;
+  return j;
 }
 
 // --threads, with 0 meaning one per core.
@@ -221,6 +274,8 @@ void RunImprove(const ImproveArgs& a) {
   ImproveOptions options;
   options.swap = swap_criteria;
   options.swap_options.freeze_boundary = a.freeze_boundary;
+  options.swap_options.coplanar = a.coplanar;
+  options.never_worse = !a.allow_worse;
   options.smooth = smooth;
   options.smooth_options = smooth_options;
   options.cycles = a.cycles;
@@ -279,6 +334,20 @@ void RunImprove(const ImproveArgs& a) {
 
   const QualityReport& after = improved.after;
   report["after"] = QualityJson(after);
+  report["written"] = WrittenJson(improved);
+  report["regressions"] = RegressionsJson(improved);
+  if (!swap_criteria.empty()) report["boundary"] = BoundaryJson(a, improved);
+  if (improved.fell_back) {
+    const ImproveStageRef& w = improved.written;
+    const std::string what = w.cycle == 0 ? std::string("the input unchanged")
+                                          : "the mesh after " + w.stage +
+                                                (a.cycles > 1 ? " of cycle " + std::to_string(w.cycle) : "");
+    std::fprintf(stderr,
+                 "tetopt: note: the pipeline's result (%.4g..%.4g deg) is worse than the input "
+                 "(%.4g..%.4g deg); writing %s instead\n",
+                 improved.result.min_dihedral, improved.result.max_dihedral, improved.before.min_dihedral,
+                 improved.before.max_dihedral, what.c_str());
+  }
   report["limits"] = LimitsJson(a, reason, stop);
   const bool write = reason != StopReason::kInterrupted || a.on_interrupt == "save";
   if (write) WriteMesh(mesh, a.output);
@@ -306,6 +375,17 @@ void RegisterImprove(CLI::App& app) {
   cmd->add_option("--swap", args->swap,
                   "Swap criteria in order: insphere, minmax, insphere,minmax or minmax,insphere");
   cmd->add_flag("--freeze-boundary", args->freeze_boundary, "Keep the boundary triangulation (no 2-2 swaps)");
+  cmd->add_flag("--allow-worse", args->allow_worse,
+                "Write the pipeline's own result even if its worst angles are worse than the input's, and "
+                "smooth without the angle band (the paper's methods as published, for studies)");
+  cmd->add_option("--coplanar-tolerance", args->coplanar.tolerance,
+                  "Fold angle in radians below which swapping treats four points as coplanar, and "
+                  "boundary triangles as one planar facet (0: exact coplanarity only)")
+      ->capture_default_str();
+  cmd->add_option("--volume-budget", args->coplanar.volume_budget,
+                  "Largest net change of the domain's volume, relative, that boundary 2-2 swaps of "
+                  "nearly planar quadrilaterals may make")
+      ->capture_default_str();
   cmd->add_option("--json", args->json, "Write the JSON report to this file ('-': stdout, nothing else)");
   cmd->add_option("--smooth", args->smoothing.spec,
                   "Smooth after swapping: lap, smartlap:<criterion>, opt:<criterion> or ceres:<criterion>; "

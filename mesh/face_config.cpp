@@ -1,5 +1,6 @@
 #include "mesh/face_config.h"
 
+#include "mesh/near_coplanar.h"
 #include "mesh/predicates.h"
 
 namespace tetopt {
@@ -28,7 +29,7 @@ const char* ToString(FaceConfigKind kind) {
   return "unknown";
 }
 
-FaceConfig ClassifyFace(const TetMesh& mesh, Index t, int f) {
+FaceConfig ClassifyFace(const TetMesh& mesh, Index t, int f, double coplanar_tolerance) {
   FaceConfig c;
   if (mesh.IsBoundaryFace(t, f)) {
     c.kind = FaceConfigKind::kBoundaryFace;
@@ -45,12 +46,23 @@ FaceConfig ClassifyFace(const TetMesh& mesh, Index t, int f) {
   const Eigen::Vector3d* const fan[3] = {&mesh.Point(c.face[0]), &mesh.Point(c.face[1]),
                                          &mesh.Point(c.face[2])};
   int signs[3];
-  Orient3dFan(pa, pb, fan, signs);
+  FanDeterminants dets;
+  Orient3dFan(pa, pb, fan, signs, &dets);
+  // The signs as classified: an edge folded by at most the tolerance counts
+  // as coplanar. Two such edges put all five points near one plane, where
+  // no reconnection is sound: that is left to the sign pattern (degenerate).
+  int sign[3];
+  for (int i = 0; i < 3; ++i) {
+    c.signs[i] = sign[i] = signs[i];
+    if (coplanar_tolerance > 0.0 && signs[i] != 0 &&
+        MaybeFolded(dets.det[i], dets.max_difference, coplanar_tolerance) &&
+        FoldAngle(*fan[i], *fan[(i + 1) % 3], pa, pb) <= coplanar_tolerance)
+      sign[i] = 0;
+  }
   int positive = 0, negative = 0;
   for (int i = 0; i < 3; ++i) {
-    c.signs[i] = signs[i];
-    positive += signs[i] > 0;
-    negative += signs[i] < 0;
+    positive += sign[i] > 0;
+    negative += sign[i] < 0;
   }
   c.old_tets[0] = t;
   c.old_tets[1] = u;
@@ -69,7 +81,7 @@ FaceConfig ClassifyFace(const TetMesh& mesh, Index t, int f) {
     return c;
   }
   int i = 0;
-  while (c.signs[i] > 0) ++i;
+  while (sign[i] > 0) ++i;
   c.edge = i;
   const Index p = c.face[i], q = c.face[(i + 1) % 3], r = c.face[(i + 2) % 3];
   // The two tets that keep the faces of t and u on the other two edges.
@@ -81,17 +93,24 @@ FaceConfig ClassifyFace(const TetMesh& mesh, Index t, int f) {
   // The faces of t and u across edge pq are the ones opposite r.
   const int ct = CornerOf(mesh, t, r), cu = CornerOf(mesh, u, r);
   const bool t_boundary = mesh.IsBoundaryFace(t, ct), u_boundary = mesh.IsBoundaryFace(u, cu);
-  if (negative == 1) {
-    if (t_boundary || u_boundary || FaceTet(mesh.Neighbor(t, ct)) != FaceTet(mesh.Neighbor(u, cu))) {
-      c.kind = FaceConfigKind::kReflexBusy;
-      return c;
-    }
+  const bool three_around = !t_boundary && !u_boundary &&
+                            FaceTet(mesh.Neighbor(t, ct)) == FaceTet(mesh.Neighbor(u, cu));
+  if (c.signs[i] < 0 && three_around) {  // exactly reflex, nearly coplanar or not
     c.kind = FaceConfigKind::kReflexEdge;
     c.old_tets[2] = FaceTet(mesh.Neighbor(t, ct));
     c.num_old = 3;
     return c;
   }
-  // Otherwise the remaining sign is zero: a, b, p, q are coplanar.
+  if (negative == 1) {
+    c.kind = FaceConfigKind::kReflexBusy;
+    return c;
+  }
+  // Otherwise the remaining sign counts as zero: a, b, p, q are coplanar,
+  // exactly or within the tolerance.
+  if (c.signs[i] != 0) {
+    c.near_coplanar = true;
+    c.edge_det = dets.det[i];
+  }
   if (t_boundary && u_boundary) {
     c.kind = FaceConfigKind::kBoundaryQuad;
     c.quad_boundary = {mesh.BoundaryIndex(t, ct), mesh.BoundaryIndex(u, cu)};

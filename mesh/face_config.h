@@ -15,7 +15,13 @@
 //                                boundary, or a 4-4 when another pair of
 //                                tets backs the quadrilateral
 //   anything else                not swappable (a swap would make flat tets)
-// Only exact predicates decide; no floating point enters the classification.
+// Exact predicates decide, with one exception that the caller asks for: an
+// edge whose fold FoldAngle(p, q, a, b) is at most the coplanar tolerance
+// counts as s_i = 0 (mesh/near_coplanar.h), so that points that are
+// coplanar up to rounding get the reconnections of coplanar points, not a
+// 2-3 swap that would create a tet lying flat in their plane. A reflex edge
+// with three tets around it stays a 3-2 (it removes the flat tet). The new
+// tets' orientations are exact in every case.
 #pragma once
 
 #include <array>
@@ -63,11 +69,19 @@ struct FaceConfig {
   int num_new = 0;
   /// kBoundaryQuad: boundary face numbers of t's and u's faces across edge i.
   std::array<Index, 2> quad_boundary{kNoIndex, kNoIndex};
+  /// True if edge i's s_i is not zero but its fold is within the coplanar
+  /// tolerance (a quadrilateral kind that exact signs alone would not give).
+  bool near_coplanar = false;
+  /// Rounded value of the determinant of (a, p, q, b) for edge i (six times
+  /// that tet's signed volume; 0 unless near_coplanar). A boundary 2-2 swap
+  /// changes the domain's volume by -det / 6.
+  double edge_det = 0.0;
 };
 
-/// Classifies the interior face (t, f) of a valid mesh. Reads only the mesh;
-/// allocates nothing. Regions, interfaces and boundary tags are not looked
-/// at here (see flip.h).
-FaceConfig ClassifyFace(const TetMesh& mesh, Index t, int f);
+/// Classifies the interior face (t, f) of a valid mesh, with
+/// coplanar_tolerance in radians (0: exact signs only). Reads only the
+/// mesh; allocates nothing. Regions, interfaces, boundary tags and facets
+/// are not looked at here (see flip.h).
+FaceConfig ClassifyFace(const TetMesh& mesh, Index t, int f, double coplanar_tolerance = 0.0);
 
 }  // namespace tetopt

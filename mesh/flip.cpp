@@ -1,8 +1,11 @@
 #include "mesh/flip.h"
 
 #include <algorithm>
+#include <cmath>
 #include <span>
 
+#include "mesh/near_coplanar.h"
+#include "quality/tet_dihedral.h"
 
 namespace tetopt {
 namespace {
@@ -118,7 +121,94 @@ bool AllNewTetsPositive(const FaceConfig& c) {
   return true;
 }
 
+// True if TetMesh::TetVolume's formula, det[b - a, c - a, d - a], is
+// positive beyond doubt: the rounded value exceeds 32 eps times the
+// permanent, so the exact value exceeds 24 eps times it and any evaluation
+// with up to 16 roundings (a solver's own volume formula) is positive too.
+// The absolute term covers products that underflow (each loses at most
+// 2^-1074); a determinant that overflows is not finite and fails.
+bool CertainlyPositive(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
+                       const Eigen::Vector3d& d) {
+  const Eigen::Vector3d u = b - a, v = c - a, w = d - a;
+  const double det = u.cross(v).dot(w);
+  const double permanent = (std::abs(u.y() * v.z()) + std::abs(u.z() * v.y())) * std::abs(w.x()) +
+                           (std::abs(u.z() * v.x()) + std::abs(u.x() * v.z())) * std::abs(w.y()) +
+                           (std::abs(u.x() * v.y()) + std::abs(u.y() * v.x())) * std::abs(w.z());
+  return std::isfinite(permanent) && det > 32.0 * 0x1p-53 * permanent + 0x1p-1060;
+}
+
+// The smallest dihedral sine, computed on the tet moved to the origin and
+// scaled to unit size: the sine does not depend on either, and the normals'
+// products neither underflow nor overflow at any scale.
+double MinSine(const TetMesh& mesh, const Tet& v) {
+  const Eigen::Vector3d& o = mesh.Point(v[0]);
+  Eigen::Vector3d d[3];
+  double size = 0.0;
+  for (int k = 0; k < 3; ++k) {
+    d[k] = mesh.Point(v[k + 1]) - o;
+    size = std::max(size, d[k].cwiseAbs().maxCoeff());
+  }
+  if (!(size > 0.0 && std::isfinite(size))) return 0.0;
+  double sines[6];
+  quality::DihedralSines(Eigen::Vector3d::Zero(), d[0] / size, d[1] / size, d[2] / size, sines);
+  return *std::min_element(sines, sines + 6);
+}
+
+// The locked-sliver rule: a new tet whose four vertices never move stays
+// as it is created, so it must be no worse than the worst tet removed.
+bool CreatesLockedSliver(const TetMesh& mesh, const SwapContext& context, const FaceConfig& c) {
+  double worst_old = -1.0;
+  for (int i = 0; i < c.num_new; ++i) {
+    const Tet& v = c.new_tets[i];
+    if (!(context.IsFixed(v[0]) && context.IsFixed(v[1]) && context.IsFixed(v[2]) && context.IsFixed(v[3])))
+      continue;
+    if (worst_old < 0.0) {
+      worst_old = 2.0;
+      for (int k = 0; k < c.num_old; ++k)
+        worst_old = std::min(worst_old, MinSine(mesh, mesh.TetVertices(c.old_tets[k])));
+    }
+    if (!(MinSine(mesh, v) >= worst_old)) return true;
+  }
+  return false;
+}
+
+// A near-coplanar boundary quadrilateral may be swapped only inside one
+// planar facet, and only if its new diagonal is as flat as the old one
+// is allowed to be (a skinny new triangle can fold far more).
+bool StaysInPlanarFacet(const TetMesh& mesh, const SwapContext& context, const FaceConfig& c) {
+  const BoundaryFacets& facets = context.facets();
+  const int k = facets.FacetOf(c.quad_boundary[0]);
+  if (k != facets.FacetOf(c.quad_boundary[1]) || !facets.IsPlanar(k)) return false;
+  const Index p = c.face[c.edge], q = c.face[(c.edge + 1) % 3];
+  return FoldAngle(mesh.Point(c.a), mesh.Point(c.b), mesh.Point(p), mesh.Point(q)) <= context.rules().tolerance;
+}
+
 }  // namespace
+
+double FlipVolumeChange(const FaceConfig& c) {
+  // The new pair is the old pair less the flat tet (a, p, q, b) when its
+  // determinant is positive, plus it when negative.
+  return c.kind == FaceConfigKind::kBoundaryQuad && c.near_coplanar ? -c.edge_det / 6.0 : 0.0;
+}
+
+FlipResult CheckFlip(const TetMesh& mesh, const SwapContext& context, const FaceConfig& c, bool freeze_boundary) {
+  if (c.kind == FaceConfigKind::kBoundaryQuad) {
+    if (freeze_boundary || mesh.Boundary(c.quad_boundary[1]).tag != mesh.Boundary(c.quad_boundary[0]).tag)
+      return FlipResult::kConstrained;
+    if (c.near_coplanar && !StaysInPlanarFacet(mesh, context, c)) return FlipResult::kConstrained;
+  }
+  // Two old tets share only (t, f), which the caller checks; 3-2 and 4-4 remove more faces.
+  if (c.num_old > 2 && RemovesConstrainedFace(mesh, context.constraints(), c)) return FlipResult::kConstrained;
+  if (!AllNewTetsPositive(c)) return FlipResult::kWouldInvert;
+  for (int i = 0; i < c.num_new; ++i) {
+    const Tet& v = c.new_tets[i];
+    if (!CertainlyPositive(mesh.Point(v[0]), mesh.Point(v[1]), mesh.Point(v[2]), mesh.Point(v[3])))
+      return FlipResult::kWouldInvert;
+  }
+  if (CreatesLockedSliver(mesh, context, c)) return FlipResult::kLockedSliver;
+  if (!context.WithinBudget(FlipVolumeChange(c))) return FlipResult::kVolumeBudget;
+  return FlipResult::kApplied;
+}
 
 const char* ToString(FlipKind kind) {
   switch (kind) {
@@ -137,6 +227,8 @@ const char* ToString(FlipResult result) {
     case FlipResult::kWouldInvert: return "would-invert";
     case FlipResult::kConstrained: return "constrained";
     case FlipResult::kNotSwappable: return "not-swappable";
+    case FlipResult::kLockedSliver: return "locked-sliver";
+    case FlipResult::kVolumeBudget: return "volume-budget";
   }
   return "unknown";
 }
@@ -150,11 +242,11 @@ FlipKind FlipKindOf(FaceConfigKind kind) {
   }
 }
 
-FlipOutcome TryFlip(TetMesh& mesh, const ConstrainedFaces& constraints, Index t, int f,
-                    const FlipOptions& options, std::span<const double> max_dihedral_keys) {
+FlipOutcome TryFlip(TetMesh& mesh, SwapContext& context, Index t, int f, const FlipOptions& options,
+                    std::span<const double> max_dihedral_keys) {
   FlipOutcome out;
   if (mesh.IsBoundaryFace(t, f)) return out;
-  if (constraints.IsConstrained(mesh, t, f)) {
+  if (context.constraints().IsConstrained(mesh, t, f)) {
     out.result = FlipResult::kConstrained;
     return out;
   }
@@ -166,15 +258,17 @@ FlipOutcome TryFlip(TetMesh& mesh, const ConstrainedFaces& constraints, Index t,
     out.result = FlipResult::kNoImprovement;
     return out;
   }
-  const FaceConfig c = ClassifyFace(mesh, t, f);
+  const FaceConfig c = ClassifyFace(mesh, t, f, context.rules().tolerance);
   if (!IsReconfigurable(c.kind)) return out;
   out.kind = FlipKindOf(c.kind);
-  if (c.kind == FaceConfigKind::kBoundaryQuad) {
-    if (options.freeze_boundary ||
-        mesh.Boundary(c.quad_boundary[1]).tag != mesh.Boundary(c.quad_boundary[0]).tag) {
-      out.result = FlipResult::kConstrained;
-      return out;
-    }
+  out.near_coplanar = c.near_coplanar;
+  // The cheap constraint first: most boundary quadrilaterals of a frozen
+  // or multi-tag boundary stop here.
+  if (c.kind == FaceConfigKind::kBoundaryQuad &&
+      (options.freeze_boundary ||
+       mesh.Boundary(c.quad_boundary[1]).tag != mesh.Boundary(c.quad_boundary[0]).tag)) {
+    out.result = FlipResult::kConstrained;
+    return out;
   }
   const bool prefers_new =
       in_sphere ? InSpherePrefersNew(face_in_sphere, c)
@@ -183,17 +277,10 @@ FlipOutcome TryFlip(TetMesh& mesh, const ConstrainedFaces& constraints, Index t,
     out.result = FlipResult::kNoImprovement;
     return out;
   }
-  // Two old tets share only (t, f), checked above; 3-2 and 4-4 remove more faces.
-  if (c.num_old > 2 && RemovesConstrainedFace(mesh, constraints, c)) {
-    out.result = FlipResult::kConstrained;
-    return out;
-  }
-  if (!AllNewTetsPositive(c)) {
-    out.result = FlipResult::kWouldInvert;
-    return out;
-  }
+  out.result = CheckFlip(mesh, context, c, options.freeze_boundary);
+  if (out.result != FlipResult::kApplied) return out;
+  context.Spend(FlipVolumeChange(c));
   ApplyFlip(mesh, c, mesh.Region(t), out.new_tets.data());
-  out.result = FlipResult::kApplied;
   out.num_new = c.num_new;
   return out;
 }

@@ -5,8 +5,8 @@
 #include <array>
 #include <span>
 
-#include "mesh/constrained_faces.h"
 #include "mesh/face_config.h"
+#include "mesh/swap_context.h"
 #include "mesh/swap_criterion.h"
 #include "mesh/tet_mesh.h"
 
@@ -28,12 +28,14 @@ const char* ToString(FlipKind kind);
 enum class FlipResult {
   kApplied,        ///< the mesh holds the new configuration
   kNoImprovement,  ///< the criterion keeps the current configuration
-  kWouldInvert,    ///< a new tet would have Orient3d <= 0
-  kConstrained,    ///< a region boundary, interface triangle or frozen/mixed-tag boundary is in the way
+  kWouldInvert,    ///< a new tet would have Orient3d <= 0, or a volume whose sign doubles cannot certify
+  kConstrained,    ///< a region boundary, interface triangle, frozen/mixed-tag boundary or non-planar facet is in the way
   kNotSwappable,   ///< boundary face, or the five points have no second configuration
+  kLockedSliver,   ///< a new tet with four fixed vertices would be worse than the worst tet removed
+  kVolumeBudget,   ///< a near-coplanar boundary 2-2 would change the domain's volume past the budget
 };
 
-inline constexpr int kNumFlipResults = 5;
+inline constexpr int kNumFlipResults = 7;
 
 const char* ToString(FlipResult result);
 
@@ -46,11 +48,31 @@ struct FlipOptions {
   double minmax_relative_margin = 1e-12;
 };
 
+/// The checks of a flip after the criterion: everything but the criterion
+/// that decides whether the reconfigurable c may be applied in context.
+/// Returns kApplied when it may. Does not change the mesh or the context.
+/// These are the rules that make a face "reconfigurable" in the end-state
+/// sense (docs/SWAPPING.md):
+///  - a boundary 2-2 keeps to one boundary tag and is not frozen; a
+///    near-coplanar one also keeps to one planar facet, its new diagonal
+///    folds by at most the tolerance, and its volume change fits the budget;
+///  - 3-2 and 4-4 remove no constrained face;
+///  - every new tet is exactly positive, with a double-precision volume
+///    (corner 0 as base) that is certainly positive;
+///  - no new tet with four fixed vertices has a smaller minimum dihedral
+///    sine than the worst tet removed.
+FlipResult CheckFlip(const TetMesh& mesh, const SwapContext& context, const FaceConfig& c, bool freeze_boundary);
+
+/// The domain volume change of applying the near-coplanar boundary 2-2 c
+/// (absolute units); 0 for every other configuration.
+double FlipVolumeChange(const FaceConfig& c);
+
 struct FlipOutcome {
   FlipResult result = FlipResult::kNotSwappable;
   FlipKind kind = FlipKind::k23;  ///< meaningful when the face was reconfigurable
   int num_new = 0;                ///< tets created, when applied
   std::array<Index, 4> new_tets{};  ///< their slots, when applied
+  bool near_coplanar = false;     ///< the configuration needed the coplanar tolerance
 };
 
 /// The reconnection a reconfigurable kind leads to.
@@ -64,13 +86,15 @@ FlipKind FlipKindOf(FaceConfigKind kind);
 /// slots to new_ids (if not null). Allocates nothing.
 void ApplyFlip(TetMesh& mesh, const FaceConfig& c, int region, Index* new_ids = nullptr);
 
-/// Tries to swap the face (t, f). Changes the mesh only when the result is
-/// kApplied. Boundary geometry never changes: a 2-2 swap on the boundary
-/// keeps the plane and the tag, only the triangulation changes.
-/// max_dihedral_keys, if not empty, holds MaxDihedralKey of every live tet
-/// slot (see PrefersNewConfiguration); the caller updates it for the new
-/// tets. Allocates nothing.
-FlipOutcome TryFlip(TetMesh& mesh, const ConstrainedFaces& constraints, Index t, int f,
-                    const FlipOptions& options, std::span<const double> max_dihedral_keys = {});
+/// Tries to swap the face (t, f), classified with the context's coplanar
+/// tolerance. Changes the mesh (and spends the context's volume budget)
+/// only when the result is kApplied. A 2-2 swap on the boundary keeps the
+/// plane (exactly, or within a planar facet up to the tolerance) and the
+/// tag; only the triangulation changes. max_dihedral_keys, if not empty,
+/// holds MaxDihedralKey of every live tet slot (see
+/// PrefersNewConfiguration); the caller updates it for the new tets.
+/// Allocates nothing.
+FlipOutcome TryFlip(TetMesh& mesh, SwapContext& context, Index t, int f, const FlipOptions& options,
+                    std::span<const double> max_dihedral_keys = {});
 
 }  // namespace tetopt

@@ -6,9 +6,17 @@
 // did not, and smooths again. With more than one cycle the best mesh of
 // all cycles is the one returned, so extra cycles never make it worse than
 // the first (docs/SWAPPING.md has the measurements).
+//
+// Never worse: the mesh returned never has a smaller minimum or a larger
+// maximum dihedral angle than the input. When the pipeline's result would
+// (a Laplacian pass, an in-sphere stage stopped by a time limit), the best
+// mesh of the run that is not worse is returned instead, the input at
+// worst, and the summary says which stage's mesh that is and why. Every
+// stage that makes the worst angles worse is listed with its figures.
 #pragma once
 
 #include <functional>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -33,6 +41,10 @@ struct ImproveOptions {
   int cycles = 1;
   /// Threads of the quality report after each stage (the result does not depend on it).
   int threads = 1;
+  /// Return a mesh no worse than the input (see the file comment). false
+  /// returns the pipeline's own result even when it is worse, for studies
+  /// of the stages themselves.
+  bool never_worse = true;
   /// If set (not owned), polled by every stage; once it says stop, the
   /// current cycle's stages end at their first safe point and no further
   /// cycle starts.
@@ -66,6 +78,21 @@ struct ImproveCycle {
   QualityReport after;                      ///< the mesh after the cycle
 };
 
+/// A stage of the run: the input (cycle 0), or a swap criterion or the
+/// smoothing of a cycle.
+struct ImproveStageRef {
+  int cycle = 0;                 ///< 1 for the first cycle, 0 for the input
+  std::string stage = "input";   ///< "input", "swap insphere", "swap minmax" or "smooth"
+};
+
+/// A stage whose mesh has a smaller minimum or a larger maximum dihedral
+/// angle than the mesh it started from (degrees).
+struct ImproveRegression {
+  ImproveStageRef stage;
+  double min_before = 0.0, max_before = 0.0;
+  double min_after = 0.0, max_after = 0.0;
+};
+
 struct ImproveSummary {
   ImproveTermination termination = ImproveTermination::kCyclesDone;
   std::vector<ImproveCycle> cycles;
@@ -75,7 +102,27 @@ struct ImproveSummary {
   QualityReport before;
   QualityReport after;  ///< the returned mesh
   double seconds = 0.0;  ///< wall time, quality reports included
+  /// The stage whose mesh was returned.
+  ImproveStageRef written;
+  /// True if the pipeline's own result was worse than the input, so that
+  /// `written` names an earlier mesh (ImproveOptions::never_worse).
+  bool fell_back = false;
+  /// The pipeline's own result, when fell_back: what it would have returned.
+  QualityReport result;
+  /// Every stage that made the worst angles worse, in order.
+  std::vector<ImproveRegression> regressions;
+  /// Net change of the domain's volume made by near-coplanar boundary 2-2
+  /// swaps over the whole run (absolute units), and the budget they had.
+  double volume_change = 0.0;
+  double volume_budget = 0.0;
+  /// The input's boundary as facets, and how many are planar (mesh/boundary_facets.h).
+  int facets = 0;
+  int planar_facets = 0;
 };
+
+/// True if `after` is no worse than `before`: its minimum dihedral angle is
+/// at least before's and its maximum at most before's.
+bool NoWorseThan(const QualityReport& after, const QualityReport& before);
 
 /// The worst dihedral angle counted from either end, in degrees:
 /// min(min dihedral, 180 - max dihedral). The sine criterion maximizes it.

@@ -40,6 +40,19 @@ inline int InSphere(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
 inline void Orient3dFan(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                         const Eigen::Vector3d* const (&p)[3], int (&signs)[3]);
 
+/// The floating-point values behind Orient3dFan, for callers that also ask
+/// how flat each tet of the fan is (mesh/near_coplanar.h): det[i] is the
+/// rounded determinant of signs[i] (absolute error below 1e-14 M^3), and M
+/// = max_difference the largest absolute coordinate difference from a.
+struct FanDeterminants {
+  double det[3];
+  double max_difference;
+};
+
+/// Orient3dFan, also writing the rounded determinants to *dets.
+inline void Orient3dFan(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                        const Eigen::Vector3d* const (&p)[3], int (&signs)[3], FanDeterminants* dets);
+
 /// Sign of the 2D orientation of (a, b, c) projected onto the coordinate
 /// plane that drops axis `drop_axis` (0, 1 or 2): +1 counterclockwise.
 /// Used for exact coplanar tests on points known to be coplanar.
@@ -192,7 +205,7 @@ inline int CertifiedSign(double det, double bound) {
 [[gnu::always_inline]] inline void Orient3dFanFilter(const Eigen::Vector3d& a,
                                                     const Eigen::Vector3d& b,
                                                     const Eigen::Vector3d* const (&p)[3],
-                                                    int (&signs)[3]) {
+                                                    int (&signs)[3], FanDeterminants* dets = nullptr) {
   double u[3][3];
   double max_difference = 0.0;
   for (int i = 0; i < 3; ++i) {
@@ -218,7 +231,9 @@ inline int CertifiedSign(double det, double bound) {
     signs[i] = in_range && permanent >= kOrient3dMinPermanent
                    ? CertifiedSign(det, kOrient3dBound * permanent)
                    : kUndecided;
+    if (dets != nullptr) dets->det[i] = det;
   }
+  if (dets != nullptr) dets->max_difference = max_difference;
 }
 
 /// The exact sign after an undecided filter (every stage after it).
@@ -248,7 +263,12 @@ inline int Orient3d(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
 
 inline void Orient3dFan(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                         const Eigen::Vector3d* const (&p)[3], int (&signs)[3]) {
-  predicates_internal::Orient3dFanFilter(a, b, p, signs);
+  Orient3dFan(a, b, p, signs, nullptr);
+}
+
+inline void Orient3dFan(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                        const Eigen::Vector3d* const (&p)[3], int (&signs)[3], FanDeterminants* dets) {
+  predicates_internal::Orient3dFanFilter(a, b, p, signs, dets);
   for (int i = 0; i < 3; ++i) {
     if (signs[i] != predicates_internal::kUndecided) [[likely]] continue;
     signs[i] = predicates_internal::Orient3dAdaptive(a, *p[i], *p[(i + 1) % 3], b);

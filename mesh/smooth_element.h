@@ -24,6 +24,7 @@
 #include "mesh/hex_mesh.h"
 #include "mesh/hex_quality_report.h"
 #include "mesh/quality_report.h"
+#include "mesh/smooth_options.h"
 #include "mesh/smooth_orient.h"
 #include "mesh/tet_mesh.h"
 #include "mesh/vertex_patch_gather.h"
@@ -61,6 +62,11 @@ struct TetElement {
   static Floor ComputeFloor(const Mesh& mesh, std::span<const char> boundary) {
     return ComputeFixedTetFloor(mesh, boundary);
   }
+  /// True if moving the patch's vertex from `from` to `to` keeps its
+  /// extreme dihedral angles within the band (see AngleBand). Compared as
+  /// cosines, which decrease with the angle.
+  static bool KeepsAngleBand(const Patch& patch, const Eigen::Vector3d& from, const Eigen::Vector3d& to,
+                             const AngleBand& band);
 };
 
 struct HexElement {
@@ -77,6 +83,10 @@ struct HexElement {
   }
   static Patch MakePatch(std::span<const Cell> cells, Criterion criterion, SmoothOrient orient) {
     return Patch(cells, orient, criterion);
+  }
+  /// Hex meshes have no dihedral angle band.
+  static bool KeepsAngleBand(const Patch&, const Eigen::Vector3d&, const Eigen::Vector3d&, const AngleBand&) {
+    return true;
   }
   static Index NumCellSlots(const Mesh& mesh) { return mesh.NumHexes(); }
   static bool IsLive(const Mesh&, Index) { return true; }

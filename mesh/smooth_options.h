@@ -49,6 +49,21 @@ inline minimax::Options SmoothSolverDefaults() {
   return o;
 }
 
+/// The dihedral angle band of a never-worse run (tets only), in degrees.
+/// When enabled, a move whose patch has every dihedral angle within
+/// [min_degrees, max_degrees] is refused (MoveResult::kOutsideBand) if it
+/// takes any of them out. Every angle a move changes is in its patch, so
+/// an angle inside the band stays inside: with the band set to the input's
+/// extreme angles (ImproveMesh does this), smoothing cannot create an
+/// angle worse than the input's, whatever the criterion or the method.
+/// Patches already outside the band (slivers that swapping left) are left
+/// to the criterion, which is what repairs them.
+struct AngleBand {
+  bool enabled = false;
+  double min_degrees = 0.0;    ///< lower edge of the band
+  double max_degrees = 180.0;  ///< upper edge of the band
+};
+
 /// Options of SmoothMesh, for the criterion type of the element (tets:
 /// quality::Criterion, hexes: quality::HexCriterion). Every field has a
 /// working default; the default smoother is opt:maxmin-sine for tets,
@@ -80,6 +95,8 @@ struct BasicSmoothOptions {
   double flat_tolerance = 1e-8;
   /// Start of each opt:<criterion> solve.
   OptStart opt_start = OptStart::kCurrent;
+  /// Dihedral angle band every move keeps to (tet meshes; ignored for hexes).
+  AngleBand angle_band;
   /// Options of the active-set minimax solver (opt:<criterion>).
   minimax::Options solver = SmoothSolverDefaults();
   /// Options of the Ceres baseline (ceres:<criterion>).

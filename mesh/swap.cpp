@@ -93,7 +93,7 @@ void Prefetch(const TetMesh& mesh, const SwapWorkspace& w, std::size_t i) {
   }
 }
 
-SwapStageSummary RunStage(TetMesh& mesh, const ConstrainedFaces& constraints, SwapCriterion criterion,
+SwapStageSummary RunStage(TetMesh& mesh, SwapContext& context, SwapCriterion criterion,
                           const SwapOptions& options, SwapWorkspace& w) {
   const auto start = std::chrono::steady_clock::now();
   SwapStageSummary s;
@@ -115,6 +115,7 @@ SwapStageSummary RunStage(TetMesh& mesh, const ConstrainedFaces& constraints, Sw
   }
   QueueAllFaces(mesh, w);
   std::int64_t total = 0;
+  const double change_before = context.volume_change(), moved_before = context.volume_moved();
   while (!w.current.empty() && s.termination == SwapTermination::kConverged) {
     ++s.passes;
     const std::size_t count = w.current.size();
@@ -132,10 +133,11 @@ SwapStageSummary RunStage(TetMesh& mesh, const ConstrainedFaces& constraints, Sw
       }
       ++s.faces_tried;
       const FlipOutcome flip =
-          TryFlip(mesh, constraints, t, FaceCorner(q.face), flip_options, w.max_dihedral_key);
+          TryFlip(mesh, context, t, FaceCorner(q.face), flip_options, w.max_dihedral_key);
       ++s.outcomes[static_cast<int>(flip.result)];
       if (flip.result != FlipResult::kApplied) continue;
       ++s.swaps[static_cast<int>(flip.kind)];
+      s.near_coplanar_swaps += flip.near_coplanar;
       QueueNewTets(mesh, flip, w);
       if (cache_keys) {
         w.max_dihedral_key.resize(w.generation.size(), 0.0);
@@ -151,6 +153,8 @@ SwapStageSummary RunStage(TetMesh& mesh, const ConstrainedFaces& constraints, Sw
     w.next.clear();
   }
   mesh.Compact();
+  s.volume_change = context.volume_change() - change_before;
+  s.volume_moved = context.volume_moved() - moved_before;
   s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return s;
 }
@@ -180,10 +184,15 @@ std::int64_t SwapStageSummary::TotalSwaps() const {
 
 SwapSummary SwapFaces(TetMesh& mesh, const SwapOptions& options) {
   SwapSummary summary;
-  const ConstrainedFaces constraints(mesh);
+  SwapContext context(mesh, options.coplanar, options.volume_reference, options.volume_change_so_far);
+  summary.facets = context.facets().NumFacets();
+  summary.planar_facets = context.facets().NumPlanar();
+  summary.volume_reference = context.reference_volume();
+  summary.volume_budget = context.volume_budget();
   SwapWorkspace workspace;
   for (const SwapCriterion criterion : options.criteria) {
-    summary.stages.push_back(RunStage(mesh, constraints, criterion, options, workspace));
+    summary.stages.push_back(RunStage(mesh, context, criterion, options, workspace));
+    summary.volume_change += summary.stages.back().volume_change;
     summary.seconds += summary.stages.back().seconds;
     const SwapTermination t = summary.stages.back().termination;
     if (t == SwapTermination::kStopped) {

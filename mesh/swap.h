@@ -11,6 +11,7 @@
 
 #include "mesh/flip.h"
 #include "mesh/run_limits.h"
+#include "mesh/swap_context.h"
 #include "mesh/swap_criterion.h"
 #include "mesh/tet_mesh.h"
 
@@ -26,6 +27,16 @@ struct SwapOptions {
   /// Relative improvement of the largest dihedral angle that a minmax swap
   /// must reach (unitless); keeps rounding from undoing swaps.
   double minmax_relative_margin = 1e-12;
+  /// Tolerances for points that are coplanar only up to rounding (fold
+  /// tolerance, radians, and the domain volume budget of near-coplanar
+  /// boundary 2-2 swaps); tolerance 0 gives the exact-only rules.
+  CoplanarRules coplanar;
+  /// Volume the budget is relative to; 0: the mesh's volume at the call.
+  /// A pipeline that swaps several times passes the input's volume here...
+  double volume_reference = 0.0;
+  /// ...and here the net volume change of its earlier calls (absolute), so
+  /// that the budget holds for the whole pipeline.
+  double volume_change_so_far = 0.0;
   /// If set (not owned), polled before each tried face; when it says stop,
   /// the stage ends as kStopped and later stages do not run. The mesh is
   /// valid there: every swap is atomic.
@@ -58,6 +69,12 @@ struct SwapStageSummary {
   std::array<std::int64_t, kNumFlipResults> outcomes{};
   double seconds = 0.0;  ///< wall-clock time of the stage
   SwapTermination termination = SwapTermination::kConverged;
+  /// Net change of the domain's volume made by the stage's near-coplanar
+  /// boundary 2-2 swaps (absolute units), and the sum of their absolute changes.
+  double volume_change = 0.0;
+  double volume_moved = 0.0;
+  /// Near-coplanar swaps applied (their classification needed the tolerance).
+  std::int64_t near_coplanar_swaps = 0;
 
   std::int64_t Swaps(FlipKind kind) const { return swaps[static_cast<int>(kind)]; }
   std::int64_t TotalSwaps() const;
@@ -69,9 +86,20 @@ struct SwapSummary {
   /// kStopped if a stage was stopped, else kSwapLimit if any stage
   /// reached its limit, else kConverged.
   SwapTermination termination = SwapTermination::kConverged;
+  /// The boundary as facets (mesh/boundary_facets.h), at the start.
+  int facets = 0;
+  int planar_facets = 0;
+  /// Volume the budget was relative to, and the net change of all stages
+  /// (absolute units; earlier calls' volume_change_so_far not included).
+  double volume_reference = 0.0;
+  double volume_change = 0.0;
+  /// The largest |net volume change| the run allowed (absolute units).
+  double volume_budget = 0.0;
 };
 
-/// Runs the stages on mesh. Never creates a tet with Orient3d <= 0, never
+/// Runs the stages on mesh. Never creates a tet with Orient3d <= 0 or with
+/// a double-precision volume that is not certainly positive, never creates
+/// a tet of four fixed vertices worse than the tets it replaces, never
 /// removes a boundary face, a face between regions or an interface
 /// triangle, and never moves a vertex. Compacts the mesh at the end.
 SwapSummary SwapFaces(TetMesh& mesh, const SwapOptions& options = {});

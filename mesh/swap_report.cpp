@@ -13,6 +13,12 @@ std::string SwapStageJson(const SwapStageSummary& stage, int indent) {
   j["total_swaps"] = stage.TotalSwaps();
   j["passes"] = stage.passes;
   j["faces_tried"] = stage.faces_tried;
+  j["near_coplanar_swaps"] = stage.near_coplanar_swaps;
+  nlohmann::ordered_json outcomes;
+  for (int k = 0; k < kNumFlipResults; ++k) outcomes[ToString(static_cast<FlipResult>(k))] = stage.outcomes[k];
+  j["outcomes"] = std::move(outcomes);
+  j["volume_change"] = stage.volume_change;
+  j["volume_moved"] = stage.volume_moved;
   j["seconds"] = stage.seconds;
   j["termination"] = ToString(stage.termination);
   return j.dump(indent);

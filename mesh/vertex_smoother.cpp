@@ -14,6 +14,7 @@ const char* ToString(MoveResult result) {
     case MoveResult::kNoImprovement: return "no_improvement";
     case MoveResult::kConstrained: return "constrained";
     case MoveResult::kNotFinite: return "not_finite";
+    case MoveResult::kOutsideBand: return "outside_band";
   }
   return "unknown";
 }
@@ -96,6 +97,7 @@ MoveResult BasicVertexSmoother<E>::TryMove(Index v) {
     if (!std::isfinite(proposal.after)) return MoveResult::kNotFinite;
     if (!(proposal.after > proposal.before)) return MoveResult::kNoImprovement;
   }
+  if (band_.enabled && !E::KeepsAngleBand(patch, current, proposal.x, band_)) return MoveResult::kOutsideBand;
   mesh_.SetPoint(v, proposal.x);
   return MoveResult::kApplied;
 }

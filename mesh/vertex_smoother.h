@@ -39,8 +39,9 @@ enum class MoveResult {
                    ///< strictly raise the local minimum of the criterion
   kConstrained,    ///< a boundary vertex (or one without tets): never moved
   kNotFinite,      ///< the candidate position or its quality is not finite
+  kOutsideBand,    ///< the candidate takes a patch angle out of SmoothOptions::angle_band
 };
-inline constexpr int kNumMoveResults = 5;
+inline constexpr int kNumMoveResults = 6;
 
 /// Stable name, e.g. "would_invert".
 const char* ToString(MoveResult result);
@@ -114,7 +115,11 @@ class BasicVertexSmoother {
 
   /// The mesh and topology must outlive the smoother.
   BasicVertexSmoother(const Options& options, Mesh& mesh, const SmoothTopology& topology)
-      : spec_(options.spec), orient_{options.flat_tolerance}, mesh_(mesh), topology_(topology) {}
+      : spec_(options.spec),
+        orient_{options.flat_tolerance},
+        band_(options.angle_band),
+        mesh_(mesh),
+        topology_(topology) {}
   virtual ~BasicVertexSmoother() = default;
   BasicVertexSmoother(const BasicVertexSmoother&) = delete;
   BasicVertexSmoother& operator=(const BasicVertexSmoother&) = delete;
@@ -159,6 +164,7 @@ class BasicVertexSmoother {
 
   Spec spec_;
   SmoothOrient orient_;
+  AngleBand band_;
   Mesh& mesh_;
   const SmoothTopology& topology_;
   VertexPatchGather gather_;

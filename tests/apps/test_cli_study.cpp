@@ -1,7 +1,8 @@
 // `tetopt study` end to end on a small generated mesh: the report's files,
 // tables and JSON keys, the paper's rows beside ours, one progress line per
 // experiment, and its numbers against `tetopt quality` and `tetopt improve`
-// run by hand on the same pipelines.
+// run by hand on the same pipelines (with --allow-worse: the study measures
+// the methods as published, without the never-worse rule).
 #include <catch2/catch.hpp>
 
 #include <sys/wait.h>
@@ -97,7 +98,7 @@ TEST_CASE("study writes every table and agrees with quality and improve") {
   CheckSameQuality(FindTable(report, "rand1-swap")["rows"][0]["quality"], Json::parse(q.out));
 
   // A swap row is `tetopt improve --swap` of the input.
-  const Run sw = Tetopt("improve " + mesh + " -o " + (dir / "sw.mesh").string() + " --swap insphere,minmax --json -");
+  const Run sw = Tetopt("improve " + mesh + " -o " + (dir / "sw.mesh").string() + " --swap insphere,minmax --allow-worse --json -");
   REQUIRE(sw.status == 0);
   const Json swapped = Json::parse(sw.out);
   CheckSameQuality(FindRun(m, "insphere+minmax", "none", 0)["after"], swapped["after"]);
@@ -114,7 +115,7 @@ TEST_CASE("study writes every table and agrees with quality and improve") {
   // output's quality matches it to the precision of the mesh file.
   const std::string smoothed_mesh = (dir / "sm.mesh").string();
   const Run sm = Tetopt("improve " + mesh + " -o " + smoothed_mesh +
-                        " --swap insphere,minmax --smooth opt:maxmin-sine --passes 2 --json -");
+                        " --swap insphere,minmax --smooth opt:maxmin-sine --passes 2 --allow-worse --json -");
   REQUIRE(sm.status == 0);
   const Json smoothed = Json::parse(sm.out);
   const Json& run_smoothed = FindRun(m, "insphere+minmax", "opt:maxmin-sine", 2);
@@ -126,7 +127,7 @@ TEST_CASE("study writes every table and agrees with quality and improve") {
   CHECK(written["pct_below_12"].get<double>() == Approx(run_smoothed["after"]["pct_below_12"].get<double>()).margin(1e-9));
 
   // Smoothing-only rows, likewise.
-  const Run lap = Tetopt("improve " + mesh + " -o " + (dir / "lap.mesh").string() + " --smooth lap --passes 2 --json -");
+  const Run lap = Tetopt("improve " + mesh + " -o " + (dir / "lap.mesh").string() + " --smooth lap --passes 2 --allow-worse --json -");
   REQUIRE(lap.status == 0);
   CheckSameQuality(FindRun(m, "none", "lap", 2)["after"], Json::parse(lap.out)["after"]);
 

@@ -352,7 +352,11 @@ TEST_CASE("in-sphere swapping on a scrambled cospherical grid: valid, and the sa
   const MeshData scrambled = ScrambledGrid(4, 48, 3);
   std::vector<std::int64_t> ref_swaps;
   std::vector<Tet> ref_tets;
-  for (int e : kExponents) {
+  // Unit scale first: the reference. At 2^-664 and 2^664 a tet's volume
+  // underflows or overflows in doubles, so no swap there can create a tet
+  // whose double-precision volume is certainly positive: those scales must
+  // stay valid, and swap nothing.
+  for (int e : {0, -664, -330, 330, 664}) {
     CAPTURE(e);
     TetMesh m = TetMesh::Build(Scaled(scrambled, e));
     const Index vertices = m.NumVertices();
@@ -376,6 +380,9 @@ TEST_CASE("in-sphere swapping on a scrambled cospherical grid: valid, and the sa
       REQUIRE(summary.stages.at(0).TotalSwaps() > 0);  // the scrambling left work to do
       ref_swaps = swaps;
       ref_tets = tets;
+    } else if (std::abs(e) > 600) {
+      CHECK(summary.stages.at(0).TotalSwaps() == 0);
+      CHECK(tets == TetMesh::Build(Scaled(scrambled, e)).ToData().tets);
     } else {
       // Only exact predicates decide: the same swaps at every scale.
       CHECK(swaps == ref_swaps);

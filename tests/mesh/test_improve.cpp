@@ -55,17 +55,27 @@ TEST_CASE("improve termination names round-trip") {
 
 TEST_CASE("one cycle is exactly the paper's pipeline: SwapFaces, then SmoothMesh") {
   const TetMesh input = Random(RandomMeshKind::kRand1, 600, 3);
+  const QualityReport input_quality = ComputeQualityReport(input);
+  // Under the never-worse rule, smoothing keeps to the input's angle band.
+  const bool never_worse = GENERATE(false, true);
+  CAPTURE(never_worse);
   TetMesh by_hand = input;
-  const ImproveOptions options = PaperPipeline(1);
+  ImproveOptions options = PaperPipeline(1);
+  options.never_worse = never_worse;
   SwapOptions swap;
   for (const SwapCriterion c : options.swap) {
     swap.criteria = {c};
     SwapFaces(by_hand, swap);
   }
-  SmoothMesh(by_hand, options.smooth_options);
+  SmoothOptions smooth = options.smooth_options;
+  if (never_worse) smooth.angle_band = {true, input_quality.min_dihedral, input_quality.max_dihedral};
+  SmoothMesh(by_hand, smooth);
 
   TetMesh improved = input;
   const ImproveSummary s = ImproveMesh(improved, options);
+  REQUIRE_FALSE(s.fell_back);
+  CHECK(s.written.cycle == 1);
+  CHECK(s.written.stage == "smooth");
   CHECK(SameMesh(improved, by_hand));
   REQUIRE(s.cycles.size() == 1);
   CHECK(s.kept_cycle == 1);

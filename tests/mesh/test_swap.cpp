@@ -73,33 +73,20 @@ double MaxAngle(const TetMesh& m, const Tet* tets, int n) {
   return worst;
 }
 
-// True if the face's reconfiguration is allowed by regions, interfaces and
-// boundary tags (what the swap may touch).
-bool SwapAllowed(const TetMesh& m, const ConstrainedFaces& constraints, const FaceConfig& c, bool freeze) {
-  for (int i = 0; i < c.num_old; ++i)
-    for (int k = 0; k < 4; ++k) {
-      const Index t = c.old_tets[i];
-      if (m.IsBoundaryFace(t, k)) continue;
-      const auto last = c.old_tets.begin() + c.num_old;
-      const bool removed = std::find(c.old_tets.begin(), last, FaceTet(m.Neighbor(t, k))) != last;
-      if (removed && constraints.IsConstrained(m, t, k)) return false;
-    }
-  if (c.kind == FaceConfigKind::kBoundaryQuad)
-    return !freeze && m.Boundary(c.quad_boundary[0]).tag == m.Boundary(c.quad_boundary[1]).tag;
-  return true;
-}
-
 // Counts the reconfigurable, allowed interior faces that violate the
 // in-sphere rule (b strictly inside t's circumsphere; for a 3-2 also on it).
-Index CountNonDelaunay(const TetMesh& m, bool freeze, Index* reconfigurable) {
-  const ConstrainedFaces constraints(m);
+// "Allowed" is the library's own rule (CheckFlip): constraints, planar
+// facets, exact and double-precision positivity, locked slivers, volume
+// budget, in the context the swap run ended with.
+Index CountNonDelaunay(const TetMesh& m, bool freeze, Index* reconfigurable, double volume_change = 0.0) {
+  const SwapContext context(m, CoplanarRules{}, 0.0, volume_change);
   Index bad = 0;
   *reconfigurable = 0;
   for (Index t = 0; t < m.NumTetSlots(); ++t)
     for (int f = 0; f < 4; ++f) {
-      if (m.IsBoundaryFace(t, f)) continue;
-      const FaceConfig c = ClassifyFace(m, t, f);
-      if (!IsReconfigurable(c.kind) || !SwapAllowed(m, constraints, c, freeze)) continue;
+      if (m.IsBoundaryFace(t, f) || context.constraints().IsConstrained(m, t, f)) continue;
+      const FaceConfig c = ClassifyFace(m, t, f, context.rules().tolerance);
+      if (!IsReconfigurable(c.kind) || CheckFlip(m, context, c, freeze) != FlipResult::kApplied) continue;
       ++*reconfigurable;
       const Tet& v = m.TetVertices(t);
       const int s = InSphere(m.Point(v[0]), m.Point(v[1]), m.Point(v[2]), m.Point(v[3]), m.Point(c.b));
@@ -110,14 +97,14 @@ Index CountNonDelaunay(const TetMesh& m, bool freeze, Index* reconfigurable) {
 
 // Counts the reconfigurable, allowed faces whose swap would lower the local
 // largest dihedral angle by more than tolerance (radians).
-Index CountMinMaxImprovable(const TetMesh& m, bool freeze, double tolerance) {
-  const ConstrainedFaces constraints(m);
+Index CountMinMaxImprovable(const TetMesh& m, bool freeze, double tolerance, double volume_change = 0.0) {
+  const SwapContext context(m, CoplanarRules{}, 0.0, volume_change);
   Index improvable = 0;
   for (Index t = 0; t < m.NumTetSlots(); ++t)
     for (int f = 0; f < 4; ++f) {
-      if (m.IsBoundaryFace(t, f)) continue;
-      const FaceConfig c = ClassifyFace(m, t, f);
-      if (!IsReconfigurable(c.kind) || !SwapAllowed(m, constraints, c, freeze)) continue;
+      if (m.IsBoundaryFace(t, f) || context.constraints().IsConstrained(m, t, f)) continue;
+      const FaceConfig c = ClassifyFace(m, t, f, context.rules().tolerance);
+      if (!IsReconfigurable(c.kind) || CheckFlip(m, context, c, freeze) != FlipResult::kApplied) continue;
       Tet old_tets[4];
       for (int i = 0; i < c.num_old; ++i) old_tets[i] = m.TetVertices(c.old_tets[i]);
       improvable += MaxAngle(m, c.new_tets.data(), c.num_new) < MaxAngle(m, old_tets, c.num_old) - tolerance;
@@ -221,7 +208,7 @@ TEST_CASE("2-3 and 3-2 swaps by the in-sphere criterion on a bipyramid") {
   SECTION("flat: two tets become three around the new edge") {
     const TetMesh before = MakeMesh(Bipyramid(0.1), {{0, 1, 2, 3}, {0, 1, 2, 4}});
     TetMesh m = before;
-    const ConstrainedFaces constraints(m);
+    SwapContext constraints(m);
     const auto [t, f] = FirstInteriorFace(m);
     const FlipOutcome out = TryFlip(m, constraints, t, f, o);
     REQUIRE(out.result == FlipResult::kApplied);
@@ -237,7 +224,7 @@ TEST_CASE("2-3 and 3-2 swaps by the in-sphere criterion on a bipyramid") {
   SECTION("tall: three tets around the edge become two") {
     const TetMesh before = MakeMesh(Bipyramid(3.0), {{3, 4, 0, 1}, {3, 4, 1, 2}, {3, 4, 2, 0}});
     TetMesh m = before;
-    const ConstrainedFaces constraints(m);
+    SwapContext constraints(m);
     const auto [t, f] = FirstInteriorFace(m);
     const FlipOutcome out = TryFlip(m, constraints, t, f, o);
     REQUIRE(out.result == FlipResult::kApplied);
@@ -250,7 +237,7 @@ TEST_CASE("2-3 and 3-2 swaps by the in-sphere criterion on a bipyramid") {
     TetMesh tall = MakeMesh(Bipyramid(3.0), {{0, 1, 2, 3}, {0, 1, 2, 4}});
     TetMesh flat = MakeMesh(Bipyramid(0.1), {{3, 4, 0, 1}, {3, 4, 1, 2}, {3, 4, 2, 0}});
     for (TetMesh* m : {&tall, &flat}) {
-      const ConstrainedFaces constraints(*m);
+      SwapContext constraints(*m);
       const auto [t, f] = FirstInteriorFace(*m);
       CHECK(TryFlip(*m, constraints, t, f, o).result == FlipResult::kNoImprovement);
     }
@@ -267,7 +254,7 @@ TEST_CASE("minmax prefers the configuration with the smaller largest angle") {
     for (int i = 0; i < 2; ++i) t2[i] = two.TetVertices(i);
     for (int i = 0; i < 3; ++i) t3[i] = three.TetVertices(i);
     const bool three_better = MaxAngle(three, t3, 3) < MaxAngle(two, t2, 2);
-    const ConstrainedFaces constraints(two);
+    SwapContext constraints(two);
     const auto [t, f] = FirstInteriorFace(two);
     INFO("h = " << h);
     CHECK((TryFlip(two, constraints, t, f, o).result == FlipResult::kApplied) == three_better);
@@ -278,7 +265,7 @@ TEST_CASE("4-4 swap of an octahedron split around its long axis") {
   const TetMesh before = Octahedron(2.0, 1.2);
   SECTION("one face swap reconnects all four tets around the other long diagonal") {
     TetMesh m = before;
-    const ConstrainedFaces constraints(m);
+    SwapContext constraints(m);
     const auto [t, f] = FirstInteriorFace(m);
     const FaceConfig c = ClassifyFace(m, t, f);
     REQUIRE(c.kind == FaceConfigKind::kBackedQuad);
@@ -308,7 +295,7 @@ TEST_CASE("4-4 swap of an octahedron split around its long axis") {
   }
   SECTION("the regular octahedron is cospherical: a tie, no swap") {
     TetMesh m = Octahedron(1.0);
-    const ConstrainedFaces constraints(m);
+    SwapContext constraints(m);
     const auto [t, f] = FirstInteriorFace(m);
     CHECK(ClassifyFace(m, t, f).kind == FaceConfigKind::kBackedQuad);
     CHECK(TryFlip(m, constraints, t, f, FlipOptions{}).result == FlipResult::kNoImprovement);
@@ -328,7 +315,7 @@ TEST_CASE("2-2 swap of two tets on a boundary quadrilateral") {
   const auto [t, f] = FirstInteriorFace(before);
   SECTION("the diagonal is exchanged, the tags and the boundary stay") {
     TetMesh m = before;
-    const ConstrainedFaces constraints(m);
+    SwapContext constraints(m);
     REQUIRE(ClassifyFace(m, t, f).kind == FaceConfigKind::kBoundaryQuad);
     const FlipOutcome out = TryFlip(m, constraints, t, f, FlipOptions{});
     REQUIRE(out.result == FlipResult::kApplied);
@@ -349,7 +336,7 @@ TEST_CASE("2-2 swap of two tets on a boundary quadrilateral") {
   }
   SECTION("freeze_boundary forbids it") {
     TetMesh m = before;
-    const ConstrainedFaces constraints(m);
+    SwapContext constraints(m);
     FlipOptions o;
     o.freeze_boundary = true;
     CHECK(TryFlip(m, constraints, t, f, o).result == FlipResult::kConstrained);
@@ -361,7 +348,7 @@ TEST_CASE("2-2 swap of two tets on a boundary quadrilateral") {
     std::vector<TaggedTriangle> mixed = tris;
     mixed[1].tag = 8;
     TetMesh m = MakeMesh(p, {{0, 1, 2, 3}, {0, 1, 2, 4}}, {}, mixed);
-    const ConstrainedFaces constraints(m);
+    SwapContext constraints(m);
     const auto [t2, f2] = FirstInteriorFace(m);
     CHECK(TryFlip(m, constraints, t2, f2, FlipOptions{}).result == FlipResult::kConstrained);
   }
@@ -370,14 +357,14 @@ TEST_CASE("2-2 swap of two tets on a boundary quadrilateral") {
 TEST_CASE("region boundaries and interface triangles are never removed") {
   SECTION("two regions") {
     TetMesh m = MakeMesh(Bipyramid(0.1), {{0, 1, 2, 3}, {0, 1, 2, 4}}, {1, 2});
-    const ConstrainedFaces constraints(m);
+    SwapContext constraints(m);
     const auto [t, f] = FirstInteriorFace(m);
     CHECK(TryFlip(m, constraints, t, f, FlipOptions{}).result == FlipResult::kConstrained);
   }
   SECTION("an interface triangle") {
     TetMesh m = MakeMesh(Bipyramid(0.1), {{0, 1, 2, 3}, {0, 1, 2, 4}}, {}, {{{0, 1, 2}, 5}});
     REQUIRE(m.Interfaces().size() == 1);
-    const ConstrainedFaces constraints(m);
+    SwapContext constraints(m);
     const auto [t, f] = FirstInteriorFace(m);
     CHECK(TryFlip(m, constraints, t, f, FlipOptions{}).result == FlipResult::kConstrained);
     CHECK(SwapFaces(m, {}).stages[0].TotalSwaps() == 0);
@@ -481,11 +468,13 @@ TEST_CASE("Tables 1 and 2 qualitatively: the four swap sequences on rand1 and ra
     // Minmax never makes the largest angle worse, alone or after in-sphere.
     CHECK(q[1].max_dihedral <= initial.max_dihedral);
     CHECK(q[2].max_dihedral <= q[0].max_dihedral);
-    // In-sphere alone creates near-degenerate slivers (on rand1 this depends
-    // on the seed; on rand2 it held for every seed tried, see docs/SWAPPING.md).
-    if (kind == RandomMeshKind::kRand2) {
-      CHECK(q[0].min_dihedral < 1e-6);
-      CHECK(q[0].max_dihedral > 179.999);
-    }
+    // In-sphere alone creates slivers: worse extreme angles than the input
+    // and than minmax alone, on both meshes. (Before near-coplanar points
+    // were treated as coplanar they were flat, 1e-6 degrees, as the
+    // paper's; docs/SWAPPING.md.)
+    CHECK(q[0].min_dihedral < initial.min_dihedral);
+    CHECK(q[0].max_dihedral > initial.max_dihedral);
+    CHECK(q[0].min_dihedral < q[1].min_dihedral);
+    CHECK(q[0].max_dihedral > q[1].max_dihedral);
   }
 }
