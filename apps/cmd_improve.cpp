@@ -43,6 +43,7 @@ struct ImproveArgs {
   std::string swap;  ///< comma-separated criteria, e.g. "insphere,minmax"; empty: no swapping
   bool freeze_boundary = false;
   bool allow_worse = false;  ///< --allow-worse: the paper's methods as published, no never-worse rule
+  bool strict_volume = false;  ///< --strict-volume: no allowance for the input's rounding
   CoplanarRules coplanar;  ///< --coplanar-tolerance, --volume-budget
   std::string json;  ///< report path, "-" for stdout, empty for none
   SmoothArgs smoothing;
@@ -275,6 +276,7 @@ void RunImprove(const ImproveArgs& a) {
   options.swap = swap_criteria;
   options.swap_options.freeze_boundary = a.freeze_boundary;
   options.swap_options.coplanar = a.coplanar;
+  options.swap_options.coplanar.budget_within_rounding = !a.strict_volume;
   options.never_worse = !a.allow_worse;
   options.smooth = smooth;
   options.smooth_options = smooth_options;
@@ -386,6 +388,9 @@ void RegisterImprove(CLI::App& app) {
                   "Largest net change of the domain's volume, relative, that boundary 2-2 swaps of "
                   "nearly planar quadrilaterals may make")
       ->capture_default_str();
+  cmd->add_flag("--strict-volume", args->strict_volume,
+                "Hold near-coplanar boundary swaps to --volume-budget alone, even where the input's rounding "
+                "leaves the volume less certain than that");
   cmd->add_option("--json", args->json, "Write the JSON report to this file ('-': stdout, nothing else)");
   cmd->add_option("--smooth", args->smoothing.spec,
                   "Smooth after swapping: lap, smartlap:<criterion>, opt:<criterion> or ceres:<criterion>; "

@@ -56,7 +56,7 @@ FaceConfig ClassifyFace(const TetMesh& mesh, Index t, int f, double coplanar_tol
     c.signs[i] = sign[i] = signs[i];
     if (coplanar_tolerance > 0.0 && signs[i] != 0 &&
         MaybeFolded(dets.det[i], dets.max_difference, coplanar_tolerance) &&
-        FoldAngle(*fan[i], *fan[(i + 1) % 3], pa, pb) <= coplanar_tolerance)
+        WithinFold(*fan[i], *fan[(i + 1) % 3], pa, pb, coplanar_tolerance))
       sign[i] = 0;
   }
   int positive = 0, negative = 0;
@@ -72,6 +72,7 @@ FaceConfig ClassifyFace(const TetMesh& mesh, Index t, int f, double coplanar_tol
     for (int i = 0; i < 3; ++i) {
       c.new_tets[i] = {c.a, c.face[i], c.face[(i + 1) % 3], c.b};
       c.new_orientation[i] = c.signs[i];
+      c.new_certain[i] = CertainlyPositive(dets.det[i], dets.permanent[i]);
     }
     c.num_new = 3;
     return c;
@@ -89,6 +90,8 @@ FaceConfig ClassifyFace(const TetMesh& mesh, Index t, int f, double coplanar_tol
   c.new_tets[1] = {c.a, r, p, c.b};
   c.new_orientation[0] = c.signs[(i + 1) % 3];
   c.new_orientation[1] = c.signs[(i + 2) % 3];
+  c.new_certain[0] = CertainlyPositive(dets.det[(i + 1) % 3], dets.permanent[(i + 1) % 3]);
+  c.new_certain[1] = CertainlyPositive(dets.det[(i + 2) % 3], dets.permanent[(i + 2) % 3]);
   c.num_new = 2;
   // The faces of t and u across edge pq are the ones opposite r.
   const int ct = CornerOf(mesh, t, r), cu = CornerOf(mesh, u, r);
@@ -138,6 +141,8 @@ FaceConfig ClassifyFace(const TetMesh& mesh, Index t, int f, double coplanar_tol
   const Eigen::Vector3d& ps = mesh.Point(c.s);
   c.new_orientation[2] = Orient3d(pa, ps, mesh.Point(q), pb);
   c.new_orientation[3] = Orient3d(pa, mesh.Point(p), ps, pb);
+  c.new_certain[2] = CertainlyPositive(pa, ps, mesh.Point(q), pb);
+  c.new_certain[3] = CertainlyPositive(pa, mesh.Point(p), ps, pb);
   c.num_new = 4;
   return c;
 }

@@ -66,6 +66,10 @@ struct FaceConfig {
   int num_old = 0;
   std::array<Tet, 4> new_tets;     ///< the tets the swap creates (the first num_new)
   std::array<int, 4> new_orientation{};  ///< exact Orient3d sign of each new tet
+  /// Whether each new tet's double-precision volume (corner 0 as base) is
+  /// certainly positive (CertainlyPositive in mesh/near_coplanar.h); known
+  /// from the fan for every new tet but the mirror half of a 4-4.
+  std::array<bool, 4> new_certain{};
   int num_new = 0;
   /// kBoundaryQuad: boundary face numbers of t's and u's faces across edge i.
   std::array<Index, 2> quad_boundary{kNoIndex, kNoIndex};

@@ -121,22 +121,6 @@ bool AllNewTetsPositive(const FaceConfig& c) {
   return true;
 }
 
-// True if TetMesh::TetVolume's formula, det[b - a, c - a, d - a], is
-// positive beyond doubt: the rounded value exceeds 32 eps times the
-// permanent, so the exact value exceeds 24 eps times it and any evaluation
-// with up to 16 roundings (a solver's own volume formula) is positive too.
-// The absolute term covers products that underflow (each loses at most
-// 2^-1074); a determinant that overflows is not finite and fails.
-bool CertainlyPositive(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
-                       const Eigen::Vector3d& d) {
-  const Eigen::Vector3d u = b - a, v = c - a, w = d - a;
-  const double det = u.cross(v).dot(w);
-  const double permanent = (std::abs(u.y() * v.z()) + std::abs(u.z() * v.y())) * std::abs(w.x()) +
-                           (std::abs(u.z() * v.x()) + std::abs(u.x() * v.z())) * std::abs(w.y()) +
-                           (std::abs(u.x() * v.y()) + std::abs(u.y() * v.x())) * std::abs(w.z());
-  return std::isfinite(permanent) && det > 32.0 * 0x1p-53 * permanent + 0x1p-1060;
-}
-
 // The smallest dihedral sine, computed on the tet moved to the origin and
 // scaled to unit size: the sine does not depend on either, and the normals'
 // products neither underflow nor overflow at any scale.
@@ -200,11 +184,8 @@ FlipResult CheckFlip(const TetMesh& mesh, const SwapContext& context, const Face
   // Two old tets share only (t, f), which the caller checks; 3-2 and 4-4 remove more faces.
   if (c.num_old > 2 && RemovesConstrainedFace(mesh, context.constraints(), c)) return FlipResult::kConstrained;
   if (!AllNewTetsPositive(c)) return FlipResult::kWouldInvert;
-  for (int i = 0; i < c.num_new; ++i) {
-    const Tet& v = c.new_tets[i];
-    if (!CertainlyPositive(mesh.Point(v[0]), mesh.Point(v[1]), mesh.Point(v[2]), mesh.Point(v[3])))
-      return FlipResult::kWouldInvert;
-  }
+  for (int i = 0; i < c.num_new; ++i)
+    if (!c.new_certain[i]) return FlipResult::kWouldInvert;
   if (CreatesLockedSliver(mesh, context, c)) return FlipResult::kLockedSliver;
   if (!context.WithinBudget(FlipVolumeChange(c))) return FlipResult::kVolumeBudget;
   return FlipResult::kApplied;

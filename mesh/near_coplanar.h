@@ -40,6 +40,41 @@ inline double FoldAngle(const Eigen::Vector3d& p, const Eigen::Vector3d& q, cons
   return std::atan2(sine, cosine);
 }
 
+/// FoldAngle(p, q, a, b) <= tolerance (radians, below pi / 2), without the
+/// square roots and the arc tangent: the normals' dot product is positive
+/// and the squared sine of their angle is at most sin^2(tolerance).
+inline bool WithinFold(const Eigen::Vector3d& p, const Eigen::Vector3d& q, const Eigen::Vector3d& a,
+                       const Eigen::Vector3d& b, double tolerance) {
+  const Eigen::Vector3d pq = q - p;
+  const Eigen::Vector3d na = pq.cross(a - p);
+  const Eigen::Vector3d nb = pq.cross(q - b);
+  if (!(na.dot(nb) > 0.0)) return false;
+  const double s = std::sin(tolerance);
+  return na.cross(nb).squaredNorm() <= s * s * (na.squaredNorm() * nb.squaredNorm());
+}
+
+/// True if a tet's volume determinant det, rounded, with absolute-value
+/// expansion `permanent`, is positive beyond doubt: it exceeds 32 eps times
+/// the permanent, so the exact value exceeds 24 eps times it and any
+/// evaluation with up to 16 roundings (a solver's own volume formula) is
+/// positive too. The absolute term covers products that underflow (each
+/// loses at most 2^-1074); a determinant that overflows is not finite and
+/// fails.
+inline bool CertainlyPositive(double det, double permanent) {
+  return std::isfinite(permanent) && det > 32.0 * 0x1p-53 * permanent + 0x1p-1060;
+}
+
+/// CertainlyPositive for TetMesh::TetVolume's determinant det[b - a, c - a, d - a].
+inline bool CertainlyPositive(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
+                              const Eigen::Vector3d& d) {
+  const Eigen::Vector3d u = b - a, v = c - a, w = d - a;
+  const double det = u.cross(v).dot(w);
+  const double permanent = (std::abs(u.y() * v.z()) + std::abs(u.z() * v.y())) * std::abs(w.x()) +
+                           (std::abs(u.z() * v.x()) + std::abs(u.x() * v.z())) * std::abs(w.y()) +
+                           (std::abs(u.x() * v.y()) + std::abs(u.y() * v.x())) * std::abs(w.z());
+  return CertainlyPositive(det, permanent);
+}
+
 /// A necessary condition for FoldAngle(p, q, a, b) <= tolerance, from the
 /// rounded determinant det = Orient3d-determinant of (a, p, q, b) and M, the
 /// largest coordinate difference among p - a, q - a and b - a (both as

@@ -42,10 +42,12 @@ inline void Orient3dFan(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
 
 /// The floating-point values behind Orient3dFan, for callers that also ask
 /// how flat each tet of the fan is (mesh/near_coplanar.h): det[i] is the
-/// rounded determinant of signs[i] (absolute error below 1e-14 M^3), and M
-/// = max_difference the largest absolute coordinate difference from a.
+/// rounded determinant of signs[i] (absolute error below 1e-14 M^3),
+/// permanent[i] its absolute-value expansion, and M = max_difference the
+/// largest absolute coordinate difference from a.
 struct FanDeterminants {
   double det[3];
+  double permanent[3];  ///< the absolute-value expansion of each det (finite or not)
   double max_difference;
 };
 
@@ -231,7 +233,10 @@ inline int CertifiedSign(double det, double bound) {
     signs[i] = in_range && permanent >= kOrient3dMinPermanent
                    ? CertifiedSign(det, kOrient3dBound * permanent)
                    : kUndecided;
-    if (dets != nullptr) dets->det[i] = det;
+    if (dets != nullptr) {
+      dets->det[i] = det;
+      dets->permanent[i] = permanent;
+    }
   }
   if (dets != nullptr) dets->max_difference = max_difference;
 }

@@ -13,7 +13,8 @@ SwapContext::SwapContext(const TetMesh& mesh, const CoplanarRules& rules, double
       fixed_(mesh.BoundaryVertexFlags()),
       reference_volume_(reference_volume > 0.0 ? reference_volume : mesh.Volume()),
       volume_change_(volume_change),
-      budget_(std::max(rules.volume_budget * reference_volume_, facets_.NoiseVolume())) {}
+      budget_(std::max(rules.volume_budget * reference_volume_,
+                       rules.budget_within_rounding ? facets_.NoiseVolume() : 0.0)) {}
 
 bool SwapContext::WithinBudget(double change) const { return std::abs(volume_change_ + change) <= budget_; }
 

@@ -24,11 +24,16 @@ struct CoplanarRules {
   /// swaps may always make, relative to the reference volume (unitless).
   /// Each such swap changes the volume by that of the flat tet between the
   /// two diagonals; one that would take the net change past the budget is
-  /// refused (FlipResult::kVolumeBudget). The budget is raised to the
-  /// volume that the input's own rounding leaves undefined
-  /// (BoundaryFacets::NoiseVolume) when that is larger, so that a file
-  /// written with 9 digits may be swapped within its precision.
+  /// refused (FlipResult::kVolumeBudget). With budget_within_rounding the
+  /// budget is raised to the volume that the input's own rounding leaves
+  /// undefined (BoundaryFacets::NoiseVolume) when that is larger, so that a
+  /// file written with 9 digits may be swapped within its precision.
   double volume_budget = 1e-12;
+  /// Also allow the volume that the input's rounding leaves undefined
+  /// (BoundaryFacets::NoiseVolume). false: volume_budget alone, for users
+  /// who need the volume kept to it even on coarsely written files, at the
+  /// price of their near-coplanar boundary swaps.
+  bool budget_within_rounding = true;
 };
 
 class SwapContext {

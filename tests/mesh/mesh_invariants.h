@@ -79,4 +79,29 @@ inline void CheckBoundaryAreas(const TetMesh& before, const TetMesh& after, doub
   }
 }
 
+/// Tets of `after` that an operation created (their vertex set is not a tet
+/// of `before`, or one of their vertices moved) whose volume by
+/// TetMesh::TetVolume, in plain doubles, is zero or negative. A solver that
+/// reads the mesh sees those as inverted, whatever the exact predicates say.
+inline Index CountCreatedNotPositiveInDoubles(const TetMesh& before, const TetMesh& after) {
+  std::vector<Tet> old;
+  for (Index t = 0; t < before.NumTetSlots(); ++t) {
+    if (!before.IsLive(t)) continue;
+    Tet v = before.TetVertices(t);
+    std::sort(v.begin(), v.end());
+    old.push_back(v);
+  }
+  std::sort(old.begin(), old.end());
+  Index bad = 0;
+  for (Index t = 0; t < after.NumTetSlots(); ++t) {
+    if (!after.IsLive(t) || after.TetVolume(t) > 0.0) continue;
+    Tet v = after.TetVertices(t);
+    std::sort(v.begin(), v.end());
+    bool moved = false;
+    for (Index x : v) moved = moved || !BitEqual(before.Point(x), after.Point(x));
+    if (moved || !std::binary_search(old.begin(), old.end(), v)) ++bad;
+  }
+  return bad;
+}
+
 }  // namespace tetopt::test
