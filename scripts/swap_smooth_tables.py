@@ -5,7 +5,8 @@ our numbers beside the paper's, and checks the paper's two claims.
 Usage: scripts/swap_smooth_tables.py [TETOPT] [SEED]
        scripts/swap_smooth_tables.py [TETOPT] --seeds 1-5   (claims only, one line per mesh and seed)
 
-Every run is `tetopt improve MESH -o OUT --swap S --smooth SPEC --passes P --json -`
+Every run is `tetopt improve MESH -o OUT --swap S --smooth SPEC --passes P --allow-worse --json -`
+(--allow-worse: the methods as published, each stage's own result)
 on a mesh from `tetopt generate rand1|rand2 --seed SEED`."""
 import json, os, subprocess, sys, tempfile
 
@@ -63,7 +64,7 @@ class Runner:
         key = (kind, swap, smooth, passes)
         if key not in self.cache:
             cmd = [tetopt, "improve", self.mesh(kind), "-o", os.path.join(self.dir, "out.mesh"),
-                   "--swap", swap.replace("+", ","), "--json", "-"]
+                   "--swap", swap.replace("+", ","), "--allow-worse", "--json", "-"]
             if smooth != "none":
                 cmd += ["--smooth", smooth, "--passes", str(passes)]
             self.cache[key] = json.loads(subprocess.run(cmd, check=True, capture_output=True, text=True).stdout)

@@ -36,7 +36,7 @@ with tempfile.TemporaryDirectory() as d:
                                               capture_output=True, text=True).stdout)
             else:
                 rep = json.loads(subprocess.run([tetopt, "improve", path, "-o", os.path.join(d, "o.mesh"),
-                                                 "--swap", swap.replace("+", ","), "--json", "-"], check=True,
+                                                 "--swap", swap.replace("+", ","), "--allow-worse", "--json", "-"], check=True,
                                                 capture_output=True, text=True).stdout)
                 q = rep["after"]
                 for st in rep["swap"]["stages"]:
