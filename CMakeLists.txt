@@ -5,6 +5,7 @@ project(tetopt VERSION 0.1.0 LANGUAGES CXX)
 #   minimax/  generic nonsmooth minimax solver      -> depends on Eigen only
 #   quality/  element quality functors and patches  -> Eigen (+ minimax concepts)
 #   mesh/     tet mesh, predicates, I/O, algorithms -> minimax, quality
+#             (in layers: mesh/CMakeLists.txt, docs/ARCHITECTURE.md)
 #   apps/     thin command-line front end           -> mesh
 
 set(CMAKE_CXX_STANDARD 20)
@@ -56,7 +57,10 @@ add_subdirectory(mesh)
 add_subdirectory(apps)
 if(TETOPT_SANITIZE OR TETOPT_BUILD_FUZZ)
   # A sanitized static library needs the sanitizer runtimes in whatever links it.
-  target_link_options(tetopt_mesh INTERFACE ${TETOPT_SANITIZER_FLAGS})
+  get_property(layers GLOBAL PROPERTY TETOPT_MESH_LAYERS)
+  foreach(layer ${layers})
+    target_link_options(${layer} INTERFACE ${TETOPT_SANITIZER_FLAGS})
+  endforeach()
 endif()
 
 if(TETOPT_BUILD_EXAMPLES)
@@ -80,7 +84,8 @@ endif()
 install(DIRECTORY minimax quality mesh
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/tetopt
         FILES_MATCHING PATTERN "*.h")
-install(TARGETS tetopt_minimax tetopt_quality tetopt_mesh
+get_property(TETOPT_MESH_LAYERS GLOBAL PROPERTY TETOPT_MESH_LAYERS)
+install(TARGETS tetopt_minimax tetopt_quality tetopt_mesh ${TETOPT_MESH_LAYERS}
         EXPORT tetoptTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -4,10 +4,10 @@
 
 #include "apps/commands.h"
 #include "apps/element_option.h"
-#include "mesh/error.h"
-#include "mesh/hex_quality_report.h"
-#include "mesh/mesh_io.h"
-#include "mesh/quality_report.h"
+#include "mesh/core/error.h"
+#include "mesh/measure/hex_quality_report.h"
+#include "mesh/io/mesh_io.h"
+#include "mesh/measure/quality_report.h"
 
 namespace tetopt::app {
 namespace {

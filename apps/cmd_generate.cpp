@@ -2,10 +2,10 @@
 #include <string>
 
 #include "apps/commands.h"
-#include "mesh/error.h"
-#include "mesh/hex_grid.h"
-#include "mesh/mesh_io.h"
-#include "mesh/random_mesh.h"
+#include "mesh/core/error.h"
+#include "mesh/generate/hex_grid.h"
+#include "mesh/io/mesh_io.h"
+#include "mesh/generate/random_mesh.h"
 
 namespace tetopt::app {
 namespace {

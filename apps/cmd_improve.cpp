@@ -3,7 +3,7 @@
 // before, after each stage, and after all of them.
 //
 // --time-limit, --max-memory and SIGINT stop the stages at their next safe
-// point (between two swaps or two vertex moves, mesh/run_limits.h), where
+// point (between two swaps or two vertex moves, mesh/core/run_limits.h), where
 // the mesh is valid. A time or memory limit still writes that mesh (exit
 // 0); an interrupt writes it only with --on-interrupt save and exits 130.
 #include <algorithm>
@@ -22,16 +22,16 @@
 #include "apps/interrupt.h"
 #include "apps/smooth_args.h"
 #include "apps/smooth_report.h"
-#include "mesh/atomic_file.h"
-#include "mesh/error.h"
-#include "mesh/improve.h"
-#include "mesh/mesh_io.h"
-#include "mesh/parallel_for.h"
-#include "mesh/quality_report.h"
-#include "mesh/run_limits.h"
-#include "mesh/smooth.h"
-#include "mesh/swap_report.h"
-#include "mesh/swap.h"
+#include "mesh/io/atomic_file.h"
+#include "mesh/core/error.h"
+#include "mesh/improve/improve.h"
+#include "mesh/io/mesh_io.h"
+#include "mesh/core/parallel_for.h"
+#include "mesh/measure/quality_report.h"
+#include "mesh/core/run_limits.h"
+#include "mesh/smooth/smooth.h"
+#include "mesh/swap/swap_report.h"
+#include "mesh/swap/swap.h"
 
 namespace tetopt::app {
 namespace {

@@ -7,11 +7,11 @@
 #include "apps/commands.h"
 #include "apps/improve_hex.h"
 #include "apps/smooth_report.h"
-#include "mesh/atomic_file.h"
-#include "mesh/error.h"
-#include "mesh/hex_quality_report.h"
-#include "mesh/mesh_io.h"
-#include "mesh/smooth.h"
+#include "mesh/io/atomic_file.h"
+#include "mesh/core/error.h"
+#include "mesh/measure/hex_quality_report.h"
+#include "mesh/io/mesh_io.h"
+#include "mesh/smooth/smooth.h"
 
 namespace tetopt::app {
 namespace {

@@ -4,12 +4,12 @@
 
 #include "apps/commands.h"
 #include "apps/element_option.h"
-#include "mesh/atomic_file.h"
-#include "mesh/error.h"
-#include "mesh/hex_quality_report.h"
-#include "mesh/histogram_svg.h"
-#include "mesh/mesh_io.h"
-#include "mesh/quality_report.h"
+#include "mesh/io/atomic_file.h"
+#include "mesh/core/error.h"
+#include "mesh/measure/hex_quality_report.h"
+#include "mesh/report/histogram_svg.h"
+#include "mesh/io/mesh_io.h"
+#include "mesh/measure/quality_report.h"
 
 namespace tetopt::app {
 namespace {

@@ -1,18 +1,18 @@
 // tetopt study: the paper's comparison study on the given meshes, written
-// as a report directory (mesh/study.h runs it, mesh/study_report.h renders it).
+// as a report directory (mesh/report/study.h runs it, mesh/report/study_report.h renders it).
 #include <cstdio>
 #include <filesystem>
 #include <string>
 #include <vector>
 
 #include "apps/commands.h"
-#include "mesh/atomic_file.h"
-#include "mesh/error.h"
-#include "mesh/mesh_io.h"
-#include "mesh/paper_reference.h"
-#include "mesh/parallel_for.h"
-#include "mesh/study.h"
-#include "mesh/study_report.h"
+#include "mesh/io/atomic_file.h"
+#include "mesh/core/error.h"
+#include "mesh/io/mesh_io.h"
+#include "mesh/report/paper_reference.h"
+#include "mesh/core/parallel_for.h"
+#include "mesh/report/study.h"
+#include "mesh/report/study_report.h"
 
 namespace tetopt::app {
 namespace {

@@ -5,8 +5,8 @@
 #include <optional>
 #include <string>
 
-#include "mesh/error.h"
-#include "mesh/mesh_io.h"
+#include "mesh/core/error.h"
+#include "mesh/io/mesh_io.h"
 
 namespace tetopt::app {
 

@@ -6,8 +6,8 @@
 #include <string>
 
 #include "apps/smooth_args.h"
-#include "mesh/hex_mesh.h"
-#include "mesh/run_limits.h"
+#include "mesh/core/hex_mesh.h"
+#include "mesh/core/run_limits.h"
 
 namespace tetopt::app {
 

@@ -1,6 +1,6 @@
 // SIGINT (Ctrl-C) during a long command: while a ScopedInterruptFlag is
 // alive, the first SIGINT only sets a flag that the command polls at its
-// safe points (mesh/run_limits.h); a second SIGINT has the default effect
+// safe points (mesh/core/run_limits.h); a second SIGINT has the default effect
 // and ends the process at once.
 #pragma once
 

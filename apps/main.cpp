@@ -5,7 +5,7 @@
 #include <CLI/CLI.hpp>
 
 #include "apps/commands.h"
-#include "mesh/error.h"
+#include "mesh/core/error.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"tetopt: tetrahedral mesh quality improvement (swapping and smoothing)"};

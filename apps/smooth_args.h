@@ -4,8 +4,8 @@
 
 #include <string>
 
-#include "mesh/error.h"
-#include "mesh/smooth_options.h"
+#include "mesh/core/error.h"
+#include "mesh/smooth/smooth_options.h"
 
 namespace tetopt::app {
 

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include "mesh/hex_quality_report.h"
-#include "mesh/quality_report.h"
+#include "mesh/measure/hex_quality_report.h"
+#include "mesh/measure/quality_report.h"
 
 namespace tetopt::app {
 namespace {

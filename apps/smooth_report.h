@@ -6,7 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "mesh/smooth.h"
+#include "mesh/smooth/smooth.h"
 
 namespace tetopt::app {
 

@@ -3,7 +3,7 @@
 // --benchmark_repetitions for medians).
 #include <benchmark/benchmark.h>
 
-#include "mesh/random_mesh.h"
+#include "mesh/generate/random_mesh.h"
 
 namespace {
 

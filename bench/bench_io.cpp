@@ -14,8 +14,8 @@
 #include <string>
 #include <vector>
 
-#include "mesh/mesh_io.h"
-#include "mesh/tet_mesh.h"
+#include "mesh/io/mesh_io.h"
+#include "mesh/core/tet_mesh.h"
 
 using namespace tetopt;
 

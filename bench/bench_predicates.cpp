@@ -13,8 +13,8 @@
 #include <random>
 #include <vector>
 
-#include "mesh/predicate_stage.h"
-#include "mesh/predicates.h"
+#include "mesh/core/predicate_stage.h"
+#include "mesh/core/predicates.h"
 
 namespace {
 

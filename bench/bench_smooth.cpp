@@ -26,9 +26,9 @@
 #include <string>
 #include <vector>
 
-#include "mesh/quality_report.h"
-#include "mesh/random_mesh.h"
-#include "mesh/smooth.h"
+#include "mesh/measure/quality_report.h"
+#include "mesh/generate/random_mesh.h"
+#include "mesh/smooth/smooth.h"
 
 using namespace tetopt;
 

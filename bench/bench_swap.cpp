@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "mesh/random_mesh.h"
-#include "mesh/swap.h"
+#include "mesh/generate/random_mesh.h"
+#include "mesh/swap/swap.h"
 
 namespace {
 

@@ -14,7 +14,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-#include "mesh/predicates.h"
+#include "mesh/core/predicates.h"
 #include "minimax/solver.h"
 #include "quality/vertex_patch.h"
 

@@ -16,9 +16,9 @@
 #include <utility>
 #include <vector>
 
-#include "mesh/error.h"
-#include "mesh/quality_report.h"
-#include "mesh/tet_mesh.h"
+#include "mesh/core/error.h"
+#include "mesh/measure/quality_report.h"
+#include "mesh/core/tet_mesh.h"
 
 namespace tetopt::fuzz {
 

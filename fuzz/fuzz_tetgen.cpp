@@ -7,7 +7,7 @@
 #include <string_view>
 
 #include "fuzz/fuzz_mesh.h"
-#include "mesh/mesh_formats.h"
+#include "mesh/io/mesh_formats.h"
 
 namespace {
 

@@ -4,7 +4,7 @@
 #include <string_view>
 
 #include "fuzz/fuzz_mesh.h"
-#include "mesh/mesh_formats.h"
+#include "mesh/io/mesh_formats.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace tetopt;

@@ -59,7 +59,7 @@ constexpr int NumValuesOf(const M& m) {
 /// An orientation predicate: `int orient(a, b, c, d)` returns the sign (+1,
 /// 0, -1) of dot(cross(b - a, c - a), d - a), i.e. +1 when tet (a, b, c, d) is
 /// positively oriented. Pass the exact predicate (tetopt::Orient3d from
-/// mesh/predicates.h) wrapped in a lambda; quality/ does not depend on mesh/.
+/// mesh/core/predicates.h) wrapped in a lambda; quality/ does not depend on mesh/.
 template <typename O>
 concept OrientPredicate = requires(const O& orient, const Eigen::Vector3d& p) {
   { orient(p, p, p, p) } -> std::convertible_to<int>;

@@ -1,7 +1,7 @@
 // The area-weighted outward face normals of a tet with one free vertex, and
 // how they move with it. Every tet functor in quality/ starts from these.
 //
-// Conventions (the same as mesh/tet_mesh.h): the tet is (p0, p1, p2, p3) =
+// Conventions (the same as mesh/core/tet_mesh.h): the tet is (p0, p1, p2, p3) =
 // (x, a, b, c) with x the free vertex. It is positively oriented when
 // dot(cross(a - x, b - x), c - x) > 0. Face k is the face opposite corner k;
 // its corners are kFaceCorners[k] = {{1,2,3},{0,3,2},{0,1,3},{0,2,1}}, so the

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The long version of the randomized property test (tests/mesh/test_properties.cpp):
+# The long version of the randomized property test (tests/mesh/improve/test_properties.cpp):
 # SEEDS generated meshes of up to POINTS vertices through every swap option
 # and every smoother. CI runs 3 seeds of up to 120 vertices.
 #   scripts/test_properties_long.sh [SEEDS] [POINTS]     (default 100 400)

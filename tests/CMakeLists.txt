@@ -23,6 +23,11 @@ add_subdirectory(quality)
 add_subdirectory(mesh)
 add_subdirectory(apps)
 
+# No include crosses a layer the wrong way, and the check catches planted
+# crossings (scripts/check_layers.sh, docs/ARCHITECTURE.md).
+add_test(NAME layers:includes_follow_the_layers
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_layers_test.sh ${PROJECT_SOURCE_DIR})
+
 # Installs the build and compiles a consumer project against the package.
 add_test(NAME install:find_package_consumer
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/run_install_test.sh

@@ -50,7 +50,7 @@ Json Quality(const std::string& mesh) {
   return Json::parse(q.out);
 }
 
-// Temporary files (mesh/atomic_file.cpp: NAME.XXXXXXXXXXXXXXXX.tmp) left in dir.
+// Temporary files (mesh/io/atomic_file.cpp: NAME.XXXXXXXXXXXXXXXX.tmp) left in dir.
 int CountTemporaryFiles(const fs::path& dir) {
   int n = 0;
   for (const auto& e : fs::directory_iterator(dir)) n += e.path().extension() == ".tmp";

@@ -9,7 +9,8 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cmake --install "$build_dir" --prefix "$work/prefix" > "$work/install.log"
 test -x "$work/prefix/bin/tetopt"
-test -f "$work/prefix/include/tetopt/mesh/tet_mesh.h"
+test -f "$work/prefix/include/tetopt/mesh/core/tet_mesh.h"
+test -f "$work/prefix/include/tetopt/mesh/improve/improve.h"
 cmake -S "$source_dir/tests/install/consumer" -B "$work/build" -G Ninja \
   -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH="$work/prefix" \
   -DCMAKE_CXX_COMPILER="$compiler" > "$work/configure.log"

@@ -12,7 +12,7 @@
 
 #include <catch2/catch.hpp>
 
-#include "mesh/tet_mesh.h"
+#include "mesh/core/tet_mesh.h"
 
 namespace tetopt::test {
 

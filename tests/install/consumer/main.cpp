@@ -2,8 +2,8 @@
 // library example does, and checks the result is valid and better.
 #include <cstdio>
 
-#include <tetopt/mesh/improve.h>
-#include <tetopt/mesh/random_mesh.h>
+#include <tetopt/mesh/improve/improve.h>
+#include <tetopt/mesh/generate/random_mesh.h>
 
 int main() {
   tetopt::RandomMeshOptions random;

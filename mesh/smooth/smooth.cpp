@@ -1,0 +1,180 @@
+#include "mesh/smooth/smooth.h"
+
+#include <algorithm>
+#include <chrono>
+#include <limits>
+#include <memory>
+#include <string>
+
+#include "mesh/core/enum_names.h"
+#include "mesh/core/error.h"
+#include "mesh/core/parallel_for.h"
+#include "mesh/smooth/smooth_schedule.h"
+#include "quality/criterion.h"
+
+namespace tetopt {
+
+const char* ToString(SmoothTermination termination) {
+  switch (termination) {
+    case SmoothTermination::kPassesDone: return "passes_done";
+    case SmoothTermination::kConverged: return "converged";
+    case SmoothTermination::kNothingToMove: return "nothing_to_move";
+    case SmoothTermination::kStopped: return "stopped";
+  }
+  return "unknown";
+}
+
+bool FromString(std::string_view name, SmoothTermination* termination) {
+  return FromStringAmong(name,
+                         {SmoothTermination::kPassesDone, SmoothTermination::kConverged,
+                          SmoothTermination::kNothingToMove, SmoothTermination::kStopped},
+                         termination);
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double SecondsSince(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+/// The whole-mesh report of the element type (the tet one on threads).
+QualityReport Report(const TetMesh& mesh, int threads) { return ComputeQualityReport(mesh, threads); }
+HexQualityReport Report(const HexMesh& mesh, int) { return ComputeQualityReport(mesh); }
+
+/// The criterion's quality of every live cell with at least one interior
+/// vertex into cell_quality (+infinity for the others and for dead slots);
+/// returns the minimum over those movable cells. Up to `threads` threads.
+template <typename E>
+double MovableMinimum(const typename E::Mesh& mesh, const SmoothTopology& topology,
+                      typename E::Criterion criterion, std::vector<double>& cell_quality, int threads) {
+  constexpr double kNone = std::numeric_limits<double>::infinity();
+  cell_quality.assign(E::NumCellSlots(mesh), kNone);
+  ParallelFor(E::NumCellSlots(mesh), threads, 8192, [&](std::int64_t begin, std::int64_t end, int) {
+    for (Index t = static_cast<Index>(begin); t < end; ++t) {
+      if (!E::IsLive(mesh, t)) continue;
+      const std::span<const Index> cell = E::CellVertices(mesh, t);
+      if (std::all_of(cell.begin(), cell.end(), [&](Index v) { return topology.boundary[v] != 0; }))
+        continue;
+      cell_quality[t] = E::CellQuality(mesh, t, criterion);
+    }
+  });
+  // std::min never takes a NaN from its second argument: the result is +inf or a number.
+  double minimum = kNone;
+  for (const double q : cell_quality) minimum = std::min(minimum, q);
+  return minimum;
+}
+
+/// Sorts the interior vertices by their local minimum (the smallest quality
+/// of their cells), worst first; ties keep increasing index order.
+void RankWorstFirst(const SmoothTopology& topology, const std::vector<double>& cell_quality,
+                    std::vector<Index>& order, std::vector<double>& key) {
+  key.assign(topology.boundary.size(), 0.0);
+  for (const Index v : order) {
+    double k = std::numeric_limits<double>::infinity();
+    for (const Index t : topology.incidence.Of(v)) k = std::min(k, cell_quality[t]);
+    key[v] = k;
+  }
+  std::stable_sort(order.begin(), order.end(),
+                   [&key](Index a, Index b) { return key[a] < key[b]; });
+}
+
+SmoothCounters Difference(const SmoothCounters& later, const SmoothCounters& earlier) {
+  SmoothCounters d;
+  for (int k = 0; k < kNumMoveResults; ++k) d.results[k] = later.results[k] - earlier.results[k];
+  for (int k = 0; k < kNumSolverTerminations; ++k)
+    d.terminations[k] = later.terminations[k] - earlier.terminations[k];
+  d.solver_iterations = later.solver_iterations - earlier.solver_iterations;
+  d.function_evaluations = later.function_evaluations - earlier.function_evaluations;
+  d.gradient_evaluations = later.gradient_evaluations - earlier.gradient_evaluations;
+  return d;
+}
+
+template <typename E>
+BasicSmoothSummary<E> SmoothCells(typename E::Mesh& mesh, const BasicSmoothOptions<typename E::Criterion>& options,
+                                  const std::function<void(const BasicSmoothPassStats<E>&)>& on_pass) {
+  if (options.passes < 0)
+    throw Error("smoothing: the number of passes must be >= 0, got " +
+                std::to_string(options.passes));
+  if (options.threads < 0)
+    throw Error("smoothing: the number of threads must be >= 0, got " +
+                std::to_string(options.threads));
+  const Clock::time_point start = Clock::now();
+  BasicSmoothSummary<E> summary;
+  summary.spec = options.spec;
+  summary.before = Report(mesh, options.threads);
+
+  const SmoothTopology topology = SmoothTopology::Build(mesh);
+  summary.fixed_floor = E::ComputeFloor(mesh, topology.boundary);
+  std::vector<Index> order;
+  for (Index v = 0; v < mesh.NumVertices(); ++v) {
+    if (topology.IsMovable(v)) order.push_back(v);
+  }
+  summary.interior_vertices = static_cast<Index>(order.size());
+  std::vector<double> cell_quality;
+  std::vector<double> key;
+  summary.criterion_minimum_before =
+      MovableMinimum<E>(mesh, topology, options.spec.criterion, cell_quality, options.threads);
+  summary.criterion_minimum_after = summary.criterion_minimum_before;
+  summary.after = summary.before;
+  if (order.empty()) {
+    summary.termination = SmoothTermination::kNothingToMove;
+    summary.seconds = SecondsSince(start);
+    return summary;
+  }
+
+  BasicSmoothSchedule<E> schedule(options, mesh, topology);
+  double previous_minimum = summary.criterion_minimum_before;
+  summary.termination = SmoothTermination::kPassesDone;
+  for (int pass = 1; pass <= options.passes; ++pass) {
+    // Mesh order is increasing index, which `order` holds until a ranking.
+    if (options.order == SmoothOrder::kWorstFirst) RankWorstFirst(topology, cell_quality, order, key);
+    const SmoothCounters earlier = schedule.counters();
+    const Clock::time_point pass_start = Clock::now();
+    const bool stopped = schedule.Pass(order, options.order == SmoothOrder::kWorstFirst, options.stop);
+    BasicSmoothPassStats<E> stats;
+    stats.seconds = SecondsSince(pass_start);
+    stats.pass = pass;
+    stats.counters = Difference(schedule.counters(), earlier);
+    stats.calls = stats.counters.Calls();
+    stats.accepted = stats.counters.Accepted();
+    stats.us_per_call = stats.calls > 0 ? 1e6 * stats.seconds / static_cast<double>(stats.calls) : 0.0;
+    if (stopped) summary.termination = SmoothTermination::kStopped;
+    if (stopped && stats.calls == 0) break;  // stopped before the pass began
+    stats.criterion_minimum =
+        MovableMinimum<E>(mesh, topology, options.spec.criterion, cell_quality, options.threads);
+    stats.quality = Report(mesh, options.threads);
+    summary.passes.push_back(stats);
+    if (on_pass) on_pass(stats);
+    if (stopped) {
+      previous_minimum = stats.criterion_minimum;
+      break;
+    }
+    const double gain = stats.criterion_minimum - previous_minimum;
+    previous_minimum = stats.criterion_minimum;
+    if (stats.accepted == 0 || gain < options.min_pass_improvement) {
+      summary.termination = SmoothTermination::kConverged;
+      break;
+    }
+  }
+  summary.counters = schedule.counters();
+  summary.colours = schedule.colours();
+  summary.criterion_minimum_after = previous_minimum;
+  summary.after = summary.passes.empty() ? summary.before : summary.passes.back().quality;
+  summary.seconds = SecondsSince(start);
+  return summary;
+}
+
+}  // namespace
+
+SmoothSummary SmoothMesh(TetMesh& mesh, const SmoothOptions& options, const SmoothPassCallback& on_pass) {
+  return SmoothCells<TetElement>(mesh, options, on_pass);
+}
+
+HexSmoothSummary SmoothMesh(HexMesh& mesh, const HexSmoothOptions& options,
+                            const HexSmoothPassCallback& on_pass) {
+  return SmoothCells<HexElement>(mesh, options, on_pass);
+}
+
+}  // namespace tetopt

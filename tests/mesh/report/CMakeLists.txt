@@ -1,0 +1,2 @@
+# tests of mesh/report/
+tetopt_add_test(test_study SOURCES test_study.cpp LIBS tetopt_mesh_report tetopt_mesh_generate tetopt_mesh_core)

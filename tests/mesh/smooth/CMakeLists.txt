@@ -1,0 +1,5 @@
+# tests of mesh/smooth/
+tetopt_add_test(test_hex SOURCES test_hex.cpp LIBS tetopt_mesh_smooth tetopt_mesh_generate tetopt_mesh_measure tetopt_mesh_io tetopt_mesh_core)
+tetopt_add_test(test_parallel_smooth SOURCES test_parallel_smooth.cpp LIBS tetopt_mesh_smooth tetopt_mesh_generate tetopt_mesh_core)
+tetopt_add_test(test_smooth SOURCES test_smooth.cpp LIBS tetopt_mesh_smooth tetopt_mesh_generate tetopt_mesh_measure tetopt_mesh_core)
+tetopt_add_test(test_smooth_alloc SOURCES test_smooth_alloc.cpp LIBS tetopt_mesh_smooth tetopt_mesh_generate)

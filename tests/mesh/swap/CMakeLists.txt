@@ -1,0 +1,4 @@
+# tests of mesh/swap/
+tetopt_add_test(test_flip_apply SOURCES test_flip_apply.cpp LIBS tetopt_mesh_swap tetopt_mesh_generate tetopt_mesh_core)
+tetopt_add_test(test_near_coplanar SOURCES test_near_coplanar.cpp LIBS tetopt_mesh_swap tetopt_mesh_generate tetopt_mesh_core)
+tetopt_add_test(test_swap SOURCES test_swap.cpp LIBS tetopt_mesh_swap tetopt_mesh_generate tetopt_mesh_measure tetopt_mesh_core)
