@@ -53,6 +53,10 @@ struct ImproveArgs {
   double max_memory = std::numeric_limits<double>::infinity();  ///< MiB of resident memory
   std::string on_interrupt = "discard";                         ///< "save" or "discard"
   int cycles = ImproveOptions{}.cycles;  ///< swap-then-smooth cycles
+  std::string preset = "paper";  ///< --preset: paper (the flags alone) or aggressive
+  std::string quality = "maxmin-sine";  ///< --quality: the reconnection decisions' criterion
+  ScheduleOptions schedule;  ///< --schedule-* overrides of the aggressive preset
+  std::string boundary = "fixed";  ///< --boundary: fixed or slide (aggressive preset)
 };
 
 /// A quality snapshot for the table: which stage it follows and the report.
@@ -168,6 +172,40 @@ Json BoundaryJson(const ImproveArgs& a, const ImproveSummary& s) {
   return j;
 }
 
+// The report's "schedule" object of one cycle: what each round did.
+Json ScheduleJson(const ImproveArgs& a, const ScheduleSummary& s) {
+  Json j;
+  j["quality"] = a.quality;
+  j["threshold"] = a.schedule.reconnect.threshold;
+  j["termination"] = ToString(s.termination);
+  j["worst_before"] = s.worst_before;
+  j["worst_after"] = s.worst_after;
+  j["deficit_before"] = s.deficit_before;
+  j["deficit_after"] = s.deficit_after;
+  j["reconnections"] = s.reconnections;
+  j["smoothing_moves"] = s.smoothing_moves;
+  j["smoothing_calls"] = s.smoothing_calls;
+  j["boundary"] = a.boundary;
+  j["boundary_moves"] = s.boundary_moves;
+  j["seconds"] = s.seconds;
+  Json rounds = Json::array();
+  for (const ScheduleRound& r : s.rounds) {
+    Json k;
+    k["edge_removals"] = r.reconnect.edge_removals;
+    k["boundary_edge_removals"] = r.reconnect.boundary_edge_removals;
+    k["multi_face_removals"] = r.reconnect.multi_face_removals;
+    k["tets_tried"] = r.reconnect.tets_tried;
+    k["reconnect_termination"] = ToString(r.reconnect.termination);
+    k["smoothing_calls"] = r.smoothing_calls;
+    k["smoothing_moves"] = r.smoothing_moves;
+    k["worst"] = r.worst;
+    k["deficit"] = r.deficit;
+    rounds.push_back(std::move(k));
+  }
+  j["rounds"] = std::move(rounds);
+  return j;
+}
+
 // --threads, with 0 meaning one per core.
 int ThreadCount(const ImproveArgs& a) { return a.threads > 0 ? a.threads : DefaultThreadCount(); }
 
@@ -183,6 +221,7 @@ SmoothOptions ParseSmoothArgs(const ImproveArgs& a) {
 void RunImproveHexes(HexMesh mesh, const ImproveArgs& a, StopCheck* stop) {
   if (!a.swap.empty()) throw Error(a.input + ": --swap works on tet meshes only; this is a hex mesh");
   if (a.cycles != 1) throw Error(a.input + ": --cycles works on tet meshes only; this is a hex mesh");
+  if (a.preset != "paper") throw Error(a.input + ": --preset " + a.preset + " works on tet meshes only; this is a hex mesh");
   if (a.threads < 0) throw Error("--threads must be >= 0");
   RunImproveHex(std::move(mesh),
                 {a.input, a.output, a.json, a.smoothing, ThreadCount(a), stop, a.on_interrupt == "save"});
@@ -254,10 +293,28 @@ void RunImprove(const ImproveArgs& a) {
   if (any.kind == ElementKind::kHex) return RunImproveHexes(std::move(any.hexes), a, &stop);
   const bool json_to_stdout = a.json == "-";
   if (a.cycles < 1) throw Error("--cycles must be >= 1");
+  if (a.preset != "paper" && a.preset != "aggressive")
+    throw Error("unknown preset '" + a.preset + "' in --preset (paper, aggressive)");
+  const bool aggressive = a.preset == "aggressive";
+  BoundaryMode boundary_mode;
+  if (!FromString(a.boundary, &boundary_mode))
+    throw Error("unknown boundary mode '" + a.boundary + "' in --boundary (fixed, slide)");
+  if (boundary_mode == BoundaryMode::kSlide && !aggressive)
+    throw Error("--boundary slide works with --preset aggressive only");
+  if (boundary_mode == BoundaryMode::kSlide && a.freeze_boundary)
+    throw Error("--boundary slide and --freeze-boundary contradict each other");
+  quality::Criterion decision_criterion;
+  if (!FromString(a.quality, &decision_criterion))
+    throw Error("unknown criterion '" + a.quality + "' in --quality (maxmin-angle, minmax-angle, maxmin-cosine, "
+                "minmax-cosine, maxmin-sine, maxmin-aspect)");
+  // The aggressive preset fills in what the flags leave out: in-sphere then
+  // minmax swaps, and opt:maxmin-sine for the schedule's focused smoothing.
+  const std::string swap_spec = aggressive && a.swap.empty() ? "insphere,minmax" : a.swap;
   const std::vector<SwapCriterion> swap_criteria =
-      a.swap.empty() ? std::vector<SwapCriterion>{} : ParseSwapSpec(a.swap);
+      swap_spec.empty() ? std::vector<SwapCriterion>{} : ParseSwapSpec(swap_spec);
   const bool smooth = !a.smoothing.spec.empty();
-  const SmoothOptions smooth_options = smooth ? ParseSmoothArgs(a) : SmoothOptions{};
+  SmoothOptions smooth_options = smooth ? ParseSmoothArgs(a) : SmoothOptions{};
+  if (!smooth) smooth_options.threads = ThreadCount(a);
   const BuildReport build = any.tet_report;
   TetMesh mesh = std::move(any.tets);
   Json report;
@@ -282,6 +339,20 @@ void RunImprove(const ImproveArgs& a) {
   options.smooth_options = smooth_options;
   options.cycles = a.cycles;
   options.threads = ThreadCount(a);
+  if (aggressive) {
+    const ImproveOptions preset = AggressiveOptions();
+    options.schedule = preset.schedule;
+    options.schedule_options = a.schedule;
+    options.schedule_options.boundary = boundary_mode;
+    // A tet of four boundary vertices can never be smoothed: the swaps and
+    // the reconnections hold new ones to the threshold. The swaps' floor is
+    // a dihedral sine: the threshold when it is one.
+    options.schedule_options.reconnect.rules.locked_floor = a.schedule.reconnect.threshold;
+    options.swap_options.locked_floor = decision_criterion == quality::Criterion::kMaxMinSine
+                                            ? a.schedule.reconnect.threshold
+                                            : preset.swap_options.locked_floor;
+  }
+  options.schedule_options.reconnect.rules.quality = quality::TetQuality(decision_criterion);
   options.stop = &stop;
   const bool cycles = a.cycles > 1;
   // Table rows name their cycle when there are several.
@@ -302,6 +373,14 @@ void RunImprove(const ImproveArgs& a) {
                  summary.interior_vertices, summary.seconds);
     rows.push_back({label("smooth " + ToString(smooth_options.spec), k), summary.after});
   };
+  callbacks.on_schedule = [&](int, const ScheduleSummary& s) {
+    std::fprintf(stderr,
+                 "tetopt: schedule: %zu rounds, %s; %lld reconnections, %lld of %lld vertex moves accepted; "
+                 "worst %s %.4g -> %.4g, %.4f s\n",
+                 s.rounds.size(), ToString(s.termination), static_cast<long long>(s.reconnections),
+                 static_cast<long long>(s.smoothing_moves), static_cast<long long>(s.smoothing_calls),
+                 a.quality.c_str(), s.worst_before, s.worst_after, s.seconds);
+  };
   const ImproveSummary improved = ImproveMesh(mesh, options, callbacks);
   report["before"] = QualityJson(improved.before);
   rows.insert(rows.begin(), {"before", improved.before});
@@ -309,6 +388,7 @@ void RunImprove(const ImproveArgs& a) {
     const ImproveCycle& only = improved.cycles.front();
     if (!swap_criteria.empty()) report["swap"] = SwapJson(only.swap_stages, a.freeze_boundary);
     if (only.smoothed) report["smooth"] = SmoothReportJson(smooth_options, only.smooth);
+    if (only.scheduled) report["schedule"] = ScheduleJson(a, only.schedule);
   } else {
     Json list = Json::array();
     for (const ImproveCycle& c : improved.cycles) {
@@ -316,6 +396,7 @@ void RunImprove(const ImproveArgs& a) {
       j["cycle"] = c.cycle;
       if (!swap_criteria.empty()) j["swap"] = SwapJson(c.swap_stages, a.freeze_boundary);
       if (c.smoothed) j["smooth"] = SmoothReportJson(smooth_options, c.smooth);
+      if (c.scheduled) j["schedule"] = ScheduleJson(a, c.schedule);
       j["after"] = QualityJson(c.after);
       j["worst_end_angle"] = WorstEndAngle(c.after);
       list.push_back(std::move(j));
@@ -411,6 +492,39 @@ void RegisterImprove(CLI::App& app) {
   cmd->add_option("--cycles", args->cycles,
                   "Swap-then-smooth cycles; with more than one, the best mesh of all cycles (by the worst "
                   "angle from either end) is written")
+      ->capture_default_str();
+  cmd->add_option("--preset", args->preset,
+                  "paper: the stages the flags name (the paper's pipeline); aggressive: also the quality-driven "
+                  "schedule of edge removal, multi-face removal and focused smoothing, worst tets first, with "
+                  "--swap insphere,minmax unless given")
+      ->capture_default_str();
+  cmd->add_option("--boundary", args->boundary,
+                  "fixed: boundary vertices never move; slide (with --preset aggressive): they move within "
+                  "their planar facets and along straight creases, corners never")
+      ->capture_default_str();
+  cmd->add_option("--quality", args->quality,
+                  "Criterion of the aggressive preset's reconnection decisions (a tet's quality is the "
+                  "minimum of its functions)")
+      ->capture_default_str();
+  cmd->add_option("--schedule-threshold", args->schedule.reconnect.threshold,
+                  "Tets below this quality (--quality units; sine for maxmin-sine) are worked on")
+      ->capture_default_str();
+  cmd->add_option("--schedule-margin", args->schedule.threshold_margin,
+                  "Focused smoothing also visits the vertices of tets below threshold + margin")
+      ->capture_default_str();
+  cmd->add_option("--schedule-window", args->schedule.focus_window,
+                  "Focused smoothing visits only tets within this much of the round's worst quality")
+      ->capture_default_str();
+  cmd->add_option("--schedule-rounds", args->schedule.max_rounds, "Most rounds of the schedule")
+      ->capture_default_str();
+  cmd->add_option("--schedule-budget", args->schedule.smoothing_calls_per_vertex,
+                  "Smoothing calls the schedule may make, per vertex of the mesh")
+      ->capture_default_str();
+  cmd->add_option("--schedule-sweeps", args->schedule.smoothing_sweeps,
+                  "Focused smoothing sweeps per round")
+      ->capture_default_str();
+  cmd->add_option("--schedule-iterations", args->schedule.solver_max_iterations,
+                  "Iteration limit of each focused smoothing solve (0: the smoother's own)")
       ->capture_default_str();
   cmd->add_option("--element", args->element, kElementOptionHelp);
   cmd->add_option("--threads", args->threads,

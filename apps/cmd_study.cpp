@@ -20,7 +20,7 @@ namespace {
 struct StudyArgs {
   std::vector<std::string> inputs;
   std::string out;
-  std::string experiments = "swap,smooth,pipeline,passes,timing,application";
+  std::string experiments = "swap,smooth,pipeline,passes,timing,application,beyond";
   int passes = StudyOptions{}.passes;
   int timing_passes = StudyOptions{}.timing_passes;
   std::string reference;  ///< directory with the paper's CSVs; empty: the compiled-in copy
@@ -87,7 +87,8 @@ void RegisterStudy(CLI::App& app) {
   cmd->add_option("meshes", args->inputs, "Input meshes (.mesh .msh .vtk .vtu .node/.ele)")->required();
   cmd->add_option("--out", args->out, "Report directory (report.md, report.json, report.html, svg/)")->required();
   cmd->add_option("--experiments", args->experiments,
-                  "Comma-separated subset of swap, smooth, pipeline, passes, timing, application")
+                  "Comma-separated subset of swap, smooth, pipeline, passes, timing, application, beyond (the paper's "
+                  "pipeline, its cycles and the aggressive preset side by side)")
       ->capture_default_str();
   cmd->add_option("--threads", args->threads, "Smoothing threads (0: one per core); every count gives the same figures");
   cmd->add_option("--passes", args->passes, "Smoothing passes of every run")->capture_default_str();

@@ -17,35 +17,11 @@
 #include "mesh/core/predicates.h"
 #include "minimax/solver.h"
 #include "quality/vertex_patch.h"
+#include "volume_over_rms_edge.h"
 
 namespace {
 
 using Eigen::Vector3d;
-
-/// q = 6 sqrt(2) V / L_rms^3 = sqrt(2) (6 V) / (L_rms^2)^(3/2).
-struct VolumeOverRmsEdge {
-  static constexpr int kNumValues = 1;
-
-  void Values(const Vector3d& x, const Vector3d& a, const Vector3d& b, const Vector3d& c,
-              double* f) const {
-    Vector3d unused;
-    ValuesAndGradients(x, a, b, c, f, &unused);
-  }
-
-  void ValuesAndGradients(const Vector3d& x, const Vector3d& a, const Vector3d& b,
-                          const Vector3d& c, double* f, Vector3d* g) const {
-    const Vector3d u = a - x, v = b - x, w = c - x;
-    const Vector3d n0 = (b - a).cross(c - a);  // d(6V)/dx = -n0
-    const double vol6 = u.dot(n0);
-    const double rms2 = (u.squaredNorm() + v.squaredNorm() + w.squaredNorm() +
-                         (b - a).squaredNorm() + (c - a).squaredNorm() + (c - b).squaredNorm()) /
-                        6.0;
-    const Vector3d rms2_grad = -(u + v + w) / 3.0;
-    const double inv = 1.0 / (rms2 * std::sqrt(rms2));
-    f[0] = std::sqrt(2.0) * vol6 * inv;
-    g[0] = std::sqrt(2.0) * inv * (-n0 - (1.5 * vol6 / rms2) * rms2_grad);
-  }
-};
 
 /// The 20 tets around the center of an icosahedron, as faces opposite it.
 std::vector<tetopt::quality::OppositeFace> IcosahedronStar() {
@@ -75,7 +51,7 @@ int main() {
   const std::vector<tetopt::quality::OppositeFace> faces = IcosahedronStar();
   const auto orient = [](const Vector3d& a, const Vector3d& b, const Vector3d& c,
                          const Vector3d& d) { return tetopt::Orient3d(a, b, c, d); };
-  const tetopt::quality::VertexPatch patch(faces, VolumeOverRmsEdge{}, orient);
+  const tetopt::quality::VertexPatch patch(faces, example::VolumeOverRmsEdge{}, orient);
 
   Vector3d x(0.5, -0.3, 0.2);  // the free vertex, off center
   const double before = patch.MinValue(x);

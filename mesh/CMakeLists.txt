@@ -5,7 +5,8 @@
 #   core                      TetMesh, HexMesh, exact predicates, facets, limits
 #   io  measure  generate     file formats | quality reports | random meshes
 #   swap  smooth              face swapping | vertex smoothing
-#   improve                   the swap-then-smooth pipeline
+#   reconnect                 edge removal, multi-face removal (on swap's context)
+#   improve                   the swap-then-smooth pipeline, the quality schedule
 #   report                    the study, its tables, histograms and HTML
 #
 # tetopt_mesh (tetopt::mesh) is all of them, for applications.
@@ -31,6 +32,7 @@ add_subdirectory(io)
 add_subdirectory(measure)
 add_subdirectory(generate)
 add_subdirectory(swap)
+add_subdirectory(reconnect)
 add_subdirectory(smooth)
 add_subdirectory(improve)
 add_subdirectory(report)

@@ -10,7 +10,7 @@ bytes per input tet, and the load average before each mesh (the machine is
 shared; a load above 2 - threads disturbs the 2-thread figures). Runs with
 OMP_WAIT_POLICY=passive unless the environment sets it.
 
-Usage: scripts/bench_scale.py [--tetopt build/apps/tetopt] [--runs 5]
+Usage: scripts/bench_scale.py [--tetopt build/apps/tetopt] [--runs 5] [--preset aggressive]
            [--threads 1,2] [--meshes rand1,rand2,100k,1M] [--curve]
   --curve: the per-tet time curve instead (10k, 30k, 100k, 300k, 1M tets).
 Meshes: rand1 and rand2 are the paper's (seed 1); NNNk are `tetopt generate
@@ -32,15 +32,22 @@ def generate(tetopt, name, path):
     subprocess.run(cmd, check=True, capture_output=True)
 
 
-def run(tetopt, mesh, threads, d):
+def run(tetopt, mesh, threads, d, preset="paper"):
     report, timing = os.path.join(d, "report.json"), os.path.join(d, "time.txt")
+    stages = (["--preset", "aggressive"] if preset == "aggressive" else
+              ["--swap", "insphere,minmax", "--smooth", "opt:maxmin-sine", "--passes", "6"])
     cmd = ["/usr/bin/time", "-f", "%e %M", "-o", timing, tetopt, "improve", mesh, "-o",
-           os.path.join(d, "out.mesh"), "--swap", "insphere,minmax", "--smooth", "opt:maxmin-sine",
-           "--passes", "6", "--threads", str(threads), "--json", report]
+           os.path.join(d, "out.mesh")] + stages + ["--threads", str(threads), "--json", report]
     subprocess.run(cmd, check=True, capture_output=True, env=ENV)
     wall, rss_kb = open(timing).read().split()[-2:]
     rep = json.load(open(report))
     swaps = sum(st["total_swaps"] for st in rep["swap"]["stages"])
+    if preset == "aggressive":
+        sch = rep["schedule"]
+        return {"wall": float(wall), "rss": int(rss_kb) * 1024, "tets": rep["before"]["tets"],
+                "swap_s": rep["swap"]["seconds"], "swaps": swaps, "smooth_s": sch["seconds"],
+                "us_per_call": 0.0, "colours": 0, "min": rep["after"]["min_dihedral"],
+                "max": rep["after"]["max_dihedral"]}
     sm = rep["smooth"]
     calls = sum(p["calls"] for p in sm["passes"])
     move_s = sum(p["seconds"] for p in sm["passes"])
@@ -60,6 +67,8 @@ def main():
     ap.add_argument("--threads", default="1,2")
     ap.add_argument("--meshes", default="rand1,rand2,100k,1M")
     ap.add_argument("--curve", action="store_true")
+    ap.add_argument("--preset", default="paper", choices=["paper", "aggressive"],
+                    help="aggressive: `--preset aggressive` instead of the paper's pipeline (smooth s is the schedule's)")
     a = ap.parse_args()
     threads = [int(t) for t in a.threads.split(",")]
     meshes = list(POINTS) if a.curve else a.meshes.split(",")
@@ -76,7 +85,7 @@ def main():
             base = None
             for t in threads:
                 load = os.getloadavg()[0]
-                runs = [run(a.tetopt, path, t, d) for _ in range(a.runs)]
+                runs = [run(a.tetopt, path, t, d, a.preset) for _ in range(a.runs)]
                 wall = median(runs, "wall")
                 base = base or wall
                 r0 = runs[0]

@@ -2,7 +2,8 @@
 # Checks that no source file includes a header of a layer above its own
 # (docs/ARCHITECTURE.md). The layers, lowest first:
 #   minimax -> quality -> mesh/core -> mesh/io, mesh/measure, mesh/generate
-#   -> mesh/swap, mesh/smooth -> mesh/improve -> mesh/report -> apps
+#   -> mesh/swap, mesh/smooth -> mesh/reconnect (on swap) -> mesh/improve
+#   -> mesh/report -> apps
 # io, measure and generate do not include each other; neither do swap and
 # smooth. Prints one line per crossing include (FILE:LINE: ...) and exits
 # 1 if there is any, 0 otherwise.
@@ -18,15 +19,16 @@ allowed() {
     mesh/core) echo "minimax quality" ;;
     mesh/io|mesh/measure|mesh/generate) echo "minimax quality mesh/core" ;;
     mesh/swap|mesh/smooth) echo "minimax quality mesh/core mesh/measure" ;;
-    mesh/improve) echo "minimax quality mesh/core mesh/measure mesh/swap mesh/smooth" ;;
-    mesh/report) echo "minimax quality mesh/core mesh/io mesh/measure mesh/generate mesh/swap mesh/smooth mesh/improve" ;;
-    apps) echo "minimax quality mesh/core mesh/io mesh/measure mesh/generate mesh/swap mesh/smooth mesh/improve mesh/report" ;;
+    mesh/reconnect) echo "minimax quality mesh/core mesh/measure mesh/swap" ;;
+    mesh/improve) echo "minimax quality mesh/core mesh/measure mesh/swap mesh/smooth mesh/reconnect" ;;
+    mesh/report) echo "minimax quality mesh/core mesh/io mesh/measure mesh/generate mesh/swap mesh/smooth mesh/reconnect mesh/improve" ;;
+    apps) echo "minimax quality mesh/core mesh/io mesh/measure mesh/generate mesh/swap mesh/smooth mesh/reconnect mesh/improve mesh/report" ;;
   esac
 }
 
 bad=0
 cd "$root"
-for dir in minimax quality mesh/core mesh/io mesh/measure mesh/generate mesh/swap mesh/smooth mesh/improve mesh/report apps; do
+for dir in minimax quality mesh/core mesh/io mesh/measure mesh/generate mesh/swap mesh/smooth mesh/reconnect mesh/improve mesh/report apps; do
   [ -d "$dir" ] || continue
   # One awk pass per layer: the include's layer is its first path component,
   # or the first two under mesh/.

@@ -80,6 +80,16 @@ bool FromString(std::string_view name, ImproveTermination* termination) {
       termination);
 }
 
+ImproveOptions AggressiveOptions() {
+  ImproveOptions o;
+  o.smooth = false;
+  o.schedule = true;
+  const double threshold = o.schedule_options.reconnect.threshold;
+  o.schedule_options.reconnect.rules.locked_floor = threshold;
+  o.swap_options.locked_floor = threshold;
+  return o;
+}
+
 double WorstEndAngle(const QualityReport& report) {
   return std::min(report.min_dihedral, 180.0 - report.max_dihedral);
 }
@@ -141,7 +151,7 @@ ImproveSummary ImproveMesh(TetMesh& mesh, const ImproveOptions& options, const I
       changes += stage.summary.TotalSwaps();
       const ImproveStageRef ref{k, std::string("swap ") + ToString(c)};
       NoteRegression(previous, stage.quality, ref, summary);
-      offer(stage.quality, ref, i + 1 == options.swap.size() && !options.smooth);
+      offer(stage.quality, ref, i + 1 == options.swap.size() && !options.smooth && !options.schedule);
       previous = stage.quality;
       if (callbacks.on_swap_stage) callbacks.on_swap_stage(k, stage);
       cycle.swap_stages.push_back(std::move(stage));
@@ -154,21 +164,42 @@ ImproveSummary ImproveMesh(TetMesh& mesh, const ImproveOptions& options, const I
       changes += cycle.smooth.counters.Accepted();
       const ImproveStageRef ref{k, "smooth"};
       NoteRegression(previous, cycle.smooth.after, ref, summary);
-      offer(cycle.smooth.after, ref, true);
+      offer(cycle.smooth.after, ref, !options.schedule);
       previous = cycle.smooth.after;
       if (callbacks.on_smooth) callbacks.on_smooth(k, cycle.smooth);
     }
-    cycle.after = options.smooth ? cycle.smooth.after
+    if (options.schedule) {
+      ScheduleOptions schedule = options.schedule_options;
+      schedule.stop = options.stop;
+      schedule.smooth = smooth;
+      schedule.reconnect.rules.freeze_boundary = swap.freeze_boundary;
+      SwapContext context(mesh, swap.coplanar, swap.volume_reference, swap.volume_change_so_far);
+      context.set_locked_floor(swap.locked_floor);
+      cycle.schedule = RunQualitySchedule(mesh, context, schedule);
+      cycle.scheduled = true;
+      swap.volume_change_so_far = context.volume_change();
+      changes += cycle.schedule.reconnections + cycle.schedule.smoothing_moves;
+      cycle.schedule_quality = ComputeQualityReport(mesh, options.threads);
+      const ImproveStageRef ref{k, "schedule"};
+      NoteRegression(previous, cycle.schedule_quality, ref, summary);
+      offer(cycle.schedule_quality, ref, true);
+      previous = cycle.schedule_quality;
+      if (callbacks.on_schedule) callbacks.on_schedule(k, cycle.schedule);
+    }
+    cycle.after = options.schedule ? cycle.schedule_quality
+                  : options.smooth ? cycle.smooth.after
                   : cycle.swap_stages.empty() ? ComputeQualityReport(mesh, options.threads)
                                               : cycle.swap_stages.back().quality;
     const bool last = k == options.cycles || stopped() || changes == 0;
-    const ImproveStageRef cycle_end{k, options.smooth ? "smooth"
+    const ImproveStageRef cycle_end{k, options.schedule ? "schedule"
+                                       : options.smooth ? "smooth"
                                        : cycle.swap_stages.empty()
                                            ? "input"
                                            : "swap " + std::string(ToString(options.swap.back()))};
     if (k == 1 || ImproveRankBetter(cycle.after, best_quality)) {
       summary.kept_cycle = k;
-      summary.written = cycle.swap_stages.empty() && !options.smooth ? ImproveStageRef{} : cycle_end;
+      summary.written =
+          cycle.swap_stages.empty() && !options.smooth && !options.schedule ? ImproveStageRef{} : cycle_end;
       best_quality = cycle.after;
       if (!last && options.cycles > 1) best = mesh;
       else best.reset();

@@ -22,6 +22,7 @@
 
 #include "mesh/measure/quality_report.h"
 #include "mesh/core/run_limits.h"
+#include "mesh/improve/quality_schedule.h"
 #include "mesh/smooth/smooth.h"
 #include "mesh/swap/swap.h"
 #include "mesh/core/tet_mesh.h"
@@ -37,6 +38,13 @@ struct ImproveOptions {
   bool smooth = true;
   /// The smoothing options (their `stop` is ignored).
   SmoothOptions smooth_options;
+  /// After the swaps and the smoothing of each cycle, run the quality-driven
+  /// schedule (edge removal, multi-face removal, focused smoothing; the
+  /// aggressive preset).
+  bool schedule = false;
+  /// Its options (their `stop` is ignored; the smoother and the boundary
+  /// rule are taken from smooth_options and swap_options).
+  ScheduleOptions schedule_options;
   /// Swap-then-smooth cycles, at least 1 (1: the paper's pipeline).
   int cycles = 1;
   /// Threads of the quality report after each stage (the result does not depend on it).
@@ -50,6 +58,13 @@ struct ImproveOptions {
   /// cycle starts.
   StopCheck* stop = nullptr;
 };
+
+/// The aggressive preset (`tetopt improve --preset aggressive`): in-sphere
+/// then minmax swaps, no whole-mesh smoothing, then the quality-driven
+/// schedule with min sine decisions. Tets of four fixed vertices, which no
+/// smoothing can repair, are held to the schedule's threshold by the swaps
+/// and by the reconnections alike.
+ImproveOptions AggressiveOptions();
 
 /// Why ImproveMesh returned.
 enum class ImproveTermination {
@@ -75,6 +90,9 @@ struct ImproveCycle {
   std::vector<ImproveSwapStage> swap_stages;  ///< one per criterion, in order
   bool smoothed = false;                    ///< whether `smooth` holds a run
   SmoothSummary smooth;
+  bool scheduled = false;                   ///< whether `schedule` holds a run
+  ScheduleSummary schedule;
+  QualityReport schedule_quality;           ///< the mesh after the schedule
   QualityReport after;                      ///< the mesh after the cycle
 };
 
@@ -82,7 +100,7 @@ struct ImproveCycle {
 /// smoothing of a cycle.
 struct ImproveStageRef {
   int cycle = 0;                 ///< 1 for the first cycle, 0 for the input
-  std::string stage = "input";   ///< "input", "swap insphere", "swap minmax" or "smooth"
+  std::string stage = "input";   ///< "input", "swap insphere", "swap minmax", "smooth" or "schedule"
 };
 
 /// A stage whose mesh has a smaller minimum or a larger maximum dihedral
@@ -140,6 +158,8 @@ struct ImproveCallbacks {
   std::function<void(int cycle, const SmoothPassStats&)> on_smooth_pass;
   /// After each cycle's smoothing.
   std::function<void(int cycle, const SmoothSummary&)> on_smooth;
+  /// After each cycle's schedule.
+  std::function<void(int cycle, const ScheduleSummary&)> on_schedule;
 };
 
 /// Runs the cycles on mesh in place. Every stage keeps the guarantees of

@@ -1,6 +1,6 @@
 # `tetopt study`: the paper's experiments, their tables beside the paper's,
 # SVG histograms and the HTML report.
-tetopt_mesh_layer(report PUBLIC tetopt_mesh_swap tetopt_mesh_smooth tetopt_mesh_measure tetopt_mesh_core
+tetopt_mesh_layer(report PUBLIC tetopt_mesh_improve tetopt_mesh_swap tetopt_mesh_smooth tetopt_mesh_measure tetopt_mesh_core
                   PRIVATE tetopt_mesh_io nlohmann_json::nlohmann_json)
 # The paper's tables (docs/reference/*.csv), compiled in as string literals
 # (paper_reference.h), so reports need no file at run time.

@@ -6,12 +6,13 @@
 #include <utility>
 
 #include "mesh/core/error.h"
+#include "mesh/improve/improve.h"
 
 namespace tetopt {
 namespace {
 
-constexpr const char* kExperimentNames[kNumStudyExperiments] = {"swap",   "smooth", "pipeline",
-                                                               "passes", "timing", "application"};
+constexpr const char* kExperimentNames[kNumStudyExperiments] = {"swap",   "smooth",      "pipeline", "passes",
+                                                               "timing", "application", "beyond"};
 
 SmoothSpec Spec(SmoothMethod method, quality::Criterion criterion) { return SmoothSpec{method, criterion}; }
 
@@ -39,7 +40,8 @@ class MeshStudy {
   // Index of the run of this pipeline, running it if it is new.
   int Run(const StudyPipeline& p) {
     const std::string key = SwapSequenceName(p.swap) + "|" + (p.smooth ? ToString(*p.smooth) : "none") + "|" +
-                            std::to_string(p.smooth ? p.passes : 0);
+                            std::to_string(p.smooth ? p.passes : 0) + "|" + std::to_string(static_cast<int>(p.mode)) +
+                            "|" + std::to_string(p.cycles);
     const auto it = index_of_.find(key);
     if (it != index_of_.end()) return it->second;
     result_.runs.push_back(RunStudyPipeline(input_.mesh, p, options_));
@@ -153,6 +155,19 @@ class MeshStudy {
         Row(input_.name + " after in-sphere, minmax + opt:maxmin-sine", Run(kBestSwap, kOptSine, options_.passes)));
   }
 
+  // Beyond the paper: its best pipeline, four cycles of it, and the
+  // aggressive preset with a fixed and with a sliding boundary.
+  void Beyond(std::vector<StudyTable>& tables) {
+    StudyTable t = Table(StudyExperiment::kBeyond, "beyond", "The paper's pipeline, its cycles and the aggressive preset");
+    t.rows.push_back(Row("Initial", 0));
+    t.rows.push_back(Row("In-sphere, minmax + opt:maxmin-sine (the paper)", Run(kBestSwap, kOptSine, options_.passes)));
+    t.rows.push_back(Row("The same, 4 cycles", Run({kBestSwap, kOptSine, options_.passes, StudyMode::kCycles, 4})));
+    t.rows.push_back(Row("Aggressive, boundary fixed", Run({kBestSwap, std::nullopt, 0, StudyMode::kAggressive})));
+    t.rows.push_back(
+        Row("Aggressive, boundary sliding", Run({kBestSwap, std::nullopt, 0, StudyMode::kAggressiveSlide})));
+    tables.push_back(std::move(t));
+  }
+
   int TakeNewRuns() { return std::exchange(new_runs_, 0); }
 
  private:
@@ -243,7 +258,48 @@ double StudyRun::MicrosecondsPerCall() const {
   return smooth_calls > 0 ? 1e6 * smooth_seconds / static_cast<double>(smooth_calls) : 0.0;
 }
 
+namespace {
+
+// A run of ImproveMesh (the cycles and the aggressive preset): the figures
+// the tables and histograms need, and the first cycle's stages.
+StudyRun RunImprovePipeline(const TetMesh& input, const StudyPipeline& p, const StudyOptions& options) {
+  StudyRun r;
+  r.swap = SwapSequenceName(p.swap);
+  r.passes = p.smooth ? p.passes : 0;
+  ImproveOptions o;
+  if (p.mode == StudyMode::kCycles) {
+    o.cycles = p.cycles;
+    o.smooth = p.smooth.has_value();
+    o.smooth_options = options.smooth;
+    if (p.smooth) o.smooth_options.spec = *p.smooth;
+    o.smooth_options.passes = p.passes;
+    r.smooth = "cycles" + std::to_string(p.cycles) + ":" + (p.smooth ? ToString(*p.smooth) : "none");
+  } else {
+    o = AggressiveOptions();
+    o.smooth_options.threads = options.smooth.threads;
+    if (p.mode == StudyMode::kAggressiveSlide) o.schedule_options.boundary = BoundaryMode::kSlide;
+    r.smooth = p.mode == StudyMode::kAggressiveSlide ? "aggressive-slide" : "aggressive";
+  }
+  o.swap = p.swap;
+  o.swap_options.freeze_boundary = options.swap.freeze_boundary;
+  TetMesh mesh = input;
+  const ImproveSummary s = ImproveMesh(mesh, o);
+  r.before = s.before;
+  const ImproveCycle& first = s.cycles.front();
+  for (const ImproveSwapStage& stage : first.swap_stages) {
+    r.swap_seconds += stage.summary.seconds;
+    r.swap_stages.push_back(stage.summary);
+    r.swap_quality.push_back(stage.quality);
+  }
+  r.after_swap = r.swap_quality.empty() ? r.before : r.swap_quality.back();
+  r.after = s.after;
+  return r;
+}
+
+}  // namespace
+
 StudyRun RunStudyPipeline(const TetMesh& input, const StudyPipeline& p, const StudyOptions& options) {
+  if (p.mode != StudyMode::kPaper) return RunImprovePipeline(input, p, options);
   StudyRun r;
   r.swap = SwapSequenceName(p.swap);
   r.smooth = p.smooth ? ToString(*p.smooth) : "none";
@@ -315,6 +371,7 @@ StudySummary RunStudy(const std::vector<StudyInput>& meshes, const StudyOptions&
         case StudyExperiment::kPasses: s.Passes(summary.tables); break;
         case StudyExperiment::kTiming: s.Timing(summary.tables); break;
         case StudyExperiment::kApplication: s.Application(application); break;
+        case StudyExperiment::kBeyond: s.Beyond(summary.tables); break;
       }
       if (on_progress) on_progress({e, meshes[i].name, s.TakeNewRuns(), Seconds(t0)});
     }

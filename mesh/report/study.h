@@ -29,10 +29,11 @@ enum class StudyExperiment {
   kPasses,       ///< quality after smoothing passes 0..n (Tables 8, 9, 12)
   kTiming,       ///< swap and smoothing times (Table 10)
   kApplication,  ///< before and after each smoother, all meshes in one table (Table 13)
+  kBeyond,       ///< the paper's pipeline, its cycles and the aggressive preset side by side (docs/RECONNECT.md)
 };
-inline constexpr int kNumStudyExperiments = 6;
+inline constexpr int kNumStudyExperiments = 7;
 
-/// Stable names: "swap", "smooth", "pipeline", "passes", "timing", "application".
+/// Stable names: "swap", "smooth", "pipeline", "passes", "timing", "application", "beyond".
 const char* ToString(StudyExperiment experiment);
 /// Parses a name written by ToString; false (and *experiment unchanged) otherwise.
 bool FromString(std::string_view name, StudyExperiment* experiment);
@@ -77,12 +78,22 @@ struct StudyInput {
   TetMesh mesh;
 };
 
+/// How a pipeline runs beyond the paper's single swap-then-smooth pass.
+enum class StudyMode {
+  kPaper,             ///< the swap stages, then smoothing (SwapFaces, SmoothMesh)
+  kCycles,            ///< ImproveMesh with `cycles` swap-then-smooth cycles, the best kept
+  kAggressive,        ///< ImproveMesh with AggressiveOptions() (boundary fixed)
+  kAggressiveSlide,   ///< the same with boundary sliding
+};
+
 /// An improvement pipeline: swapping by these criteria in order, then
 /// (optionally) smoothing.
 struct StudyPipeline {
   std::vector<SwapCriterion> swap;
   std::optional<SmoothSpec> smooth;
   int passes = 0;  ///< smoothing passes (0 without smoothing)
+  StudyMode mode = StudyMode::kPaper;
+  int cycles = 1;  ///< cycles of StudyMode::kCycles
 };
 
 /// "none", or the criteria joined by '+' (the reference CSV's spelling),
@@ -92,7 +103,7 @@ std::string SwapSequenceName(const std::vector<SwapCriterion>& criteria);
 /// What one pipeline did to one mesh.
 struct StudyRun {
   std::string swap;    ///< SwapSequenceName of the criteria
-  std::string smooth;  ///< "none" or ToString of the spec
+  std::string smooth;  ///< "none" or ToString of the spec; "aggressive", "aggressive-slide" or "cyclesN:<spec>" beyond the paper
   int passes = 0;      ///< smoothing passes requested
   std::vector<SwapStageSummary> swap_stages;   ///< one per criterion
   std::vector<QualityReport> swap_quality;     ///< the mesh after each swap stage

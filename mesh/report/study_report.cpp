@@ -444,6 +444,7 @@ const char* ExperimentHeading(StudyExperiment e) {
     case StudyExperiment::kPasses: return "Smoothing passes (Tables 8, 9 and 12)";
     case StudyExperiment::kTiming: return "Timing (Table 10)";
     case StudyExperiment::kApplication: return "Application meshes, before and after (Table 13)";
+    case StudyExperiment::kBeyond: return "Beyond the paper: cycles and the aggressive preset";
   }
   return "";
 }

@@ -139,19 +139,28 @@ double MinSine(const TetMesh& mesh, const Tet& v) {
 }
 
 // The locked-sliver rule: a new tet whose four vertices never move stays
-// as it is created, so it must be no worse than the worst tet removed.
+// as it is created, so it must be no worse than the worst tet removed, and
+// must reach the context's locked floor unless a locked tet removed was
+// already below it.
 bool CreatesLockedSliver(const TetMesh& mesh, const SwapContext& context, const FaceConfig& c) {
-  double worst_old = -1.0;
+  const auto locked = [&](const Tet& v) {
+    return context.IsFixed(v[0]) && context.IsFixed(v[1]) && context.IsFixed(v[2]) && context.IsFixed(v[3]);
+  };
+  double limit = -1.0;
   for (int i = 0; i < c.num_new; ++i) {
     const Tet& v = c.new_tets[i];
-    if (!(context.IsFixed(v[0]) && context.IsFixed(v[1]) && context.IsFixed(v[2]) && context.IsFixed(v[3])))
-      continue;
-    if (worst_old < 0.0) {
-      worst_old = 2.0;
-      for (int k = 0; k < c.num_old; ++k)
-        worst_old = std::min(worst_old, MinSine(mesh, mesh.TetVertices(c.old_tets[k])));
+    if (!locked(v)) continue;
+    if (limit < 0.0) {
+      double worst_old = 2.0, worst_locked = 2.0;
+      for (int k = 0; k < c.num_old; ++k) {
+        const Tet& old = mesh.TetVertices(c.old_tets[k]);
+        const double q = MinSine(mesh, old);
+        worst_old = std::min(worst_old, q);
+        if (locked(old)) worst_locked = std::min(worst_locked, q);
+      }
+      limit = std::max(worst_old, std::min(context.locked_floor(), worst_locked));
     }
-    if (!(MinSine(mesh, v) >= worst_old)) return true;
+    if (!(MinSine(mesh, v) >= limit)) return true;
   }
   return false;
 }

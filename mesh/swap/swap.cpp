@@ -185,6 +185,7 @@ std::int64_t SwapStageSummary::TotalSwaps() const {
 SwapSummary SwapFaces(TetMesh& mesh, const SwapOptions& options) {
   SwapSummary summary;
   SwapContext context(mesh, options.coplanar, options.volume_reference, options.volume_change_so_far);
+  context.set_locked_floor(options.locked_floor);
   summary.facets = context.facets().NumFacets();
   summary.planar_facets = context.facets().NumPlanar();
   summary.volume_reference = context.reference_volume();

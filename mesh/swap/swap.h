@@ -37,6 +37,10 @@ struct SwapOptions {
   /// ...and here the net volume change of its earlier calls (absolute), so
   /// that the budget holds for the whole pipeline.
   double volume_change_so_far = 0.0;
+  /// Dihedral sine that a new tet of four fixed vertices must reach unless a
+  /// fixed tet it replaces was already below it (SwapContext::locked_floor;
+  /// 0: only the worst tet replaced bounds it).
+  double locked_floor = 0.0;
   /// If set (not owned), polled before each tried face; when it says stop,
   /// the stage ends as kStopped and later stages do not run. The mesh is
   /// valid there: every swap is atomic.

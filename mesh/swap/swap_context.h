@@ -52,6 +52,12 @@ class SwapContext {
   /// four vertices are fixed can never be repaired by smoothing.
   bool IsFixed(Index v) const { return fixed_[v] != 0; }
 
+  /// The smallest dihedral sine a new tet of four fixed vertices must have,
+  /// unless a fixed tet it replaces was already below it (0: no floor
+  /// beyond the worst tet replaced). Such a tet can never be smoothed.
+  double locked_floor() const { return locked_floor_; }
+  void set_locked_floor(double sine) { locked_floor_ = sine; }
+
   /// True if a further net volume change of `change` stays within the budget.
   bool WithinBudget(double change) const;
   /// Records a volume change made by a swap (absolute units).
@@ -73,6 +79,7 @@ class SwapContext {
   double volume_change_ = 0.0;
   double volume_moved_ = 0.0;
   double budget_ = 0.0;
+  double locked_floor_ = 0.0;
 };
 
 }  // namespace tetopt

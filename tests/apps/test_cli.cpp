@@ -131,3 +131,45 @@ TEST_CASE("bad command lines fail with a non-zero status") {
   CHECK(Tetopt("quality /nonexistent/file.mesh").status == 2);
   CHECK(Tetopt("quality file.unknownext").status == 2);
 }
+
+// The aggressive preset on house2 (many tets locked by the boundary): the
+// schedule runs, keeps volume, vertices and validity, and ends above the
+// paper's pipeline on the same mesh.
+TEST_CASE("improve --preset aggressive runs the schedule and beats the paper's pipeline on house2") {
+  const std::string node = std::string(TETOPT_TEST_DATA) + "/house2/house2.node";
+  const fs::path dir = Scratch();
+  const Run paper = Tetopt("improve " + node + " -o " + (dir / "house2_paper.mesh").string() +
+                           " --swap insphere,minmax --smooth opt:maxmin-sine --json -");
+  REQUIRE(paper.status == 0);
+  const Run r = Tetopt("improve " + node + " -o " + (dir / "house2_aggressive.mesh").string() +
+                       " --preset aggressive --threads 1 --json -");
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  const auto p = nlohmann::json::parse(paper.out);
+  const auto& before = j["before"];
+  const auto& after = j["after"];
+  CHECK(after["inverted"] == 0);
+  CHECK(after["vertices"] == before["vertices"]);
+  CHECK(after["volume"].get<double>() == Approx(before["volume"].get<double>()).epsilon(1e-12));
+  REQUIRE(j.contains("schedule"));
+  CHECK(j["schedule"]["reconnections"].get<long long>() > 0);
+  CHECK(j["schedule"]["worst_after"].get<double>() >= j["schedule"]["worst_before"].get<double>());
+  CHECK(j["swap"]["sequence"] == nlohmann::json::array({"insphere", "minmax"}));
+  CHECK(after["min_dihedral"].get<double>() >= p["after"]["min_dihedral"].get<double>());
+  CHECK(after["max_dihedral"].get<double>() <= before["max_dihedral"].get<double>());
+}
+
+TEST_CASE("bad presets and decision criteria are one-line errors") {
+  const fs::path dir = Scratch();
+  const fs::path mesh = dir / "preset_in.mesh";
+  REQUIRE(Tetopt("generate rand1 --seed 2 -o " + mesh.string()).status == 0);
+  const fs::path out = dir / "preset_out.mesh";
+  for (const std::string flags : {"--preset fast", "--preset aggressive --quality best"}) {
+    const Run r = Tetopt("improve " + mesh.string() + " -o " + out.string() + " " + flags);
+    INFO(flags);
+    CHECK(r.status != 0);
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+    CHECK(!fs::exists(out));
+  }
+}

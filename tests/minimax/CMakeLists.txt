@@ -18,3 +18,8 @@ target_compile_options(test_minimax_alloc PRIVATE -UNDEBUG)
 tetopt_add_test(test_minimax_ceres
   SOURCES ceres_smooth_test.cpp
   LIBS tetopt_minimax_ceres)
+
+# The solver in an affine subspace (boundary sliding's 2-D and 1-D spaces).
+tetopt_add_test(test_minimax_subspace
+  SOURCES affine_subspace_test.cpp
+  LIBS tetopt_minimax)

@@ -16,34 +16,18 @@
 #include "test_budget.h"
 
 #include "mesh_invariants.h"
+#include "test_corpus.h"
 
 using namespace tetopt;
 
 namespace {
 
-struct CorpusMesh {
-  std::string name;
-  TetMesh mesh;
-};
+using test::CorpusMesh;
+using test::Generated;
 
-TetMesh Generated(RandomMeshKind kind, std::int64_t points, std::uint64_t seed) {
-  RandomMeshOptions o;
-  o.kind = kind;
-  o.num_points = points;
-  o.seed = seed;
-  return GenerateRandomMesh(o);
-}
-
-// The meshes of tests/data that hold tets (two regions with an interface,
-// a real mesh with many boundary-locked tets) and small generated ones.
+// The base corpus and a uniform mesh.
 std::vector<CorpusMesh> Corpus() {
-  const std::string data = TETOPT_TEST_DATA;
-  std::vector<CorpusMesh> corpus;
-  corpus.push_back({"cube.mesh", ReadMesh(data + "/cube.mesh")});
-  corpus.push_back({"cube41.msh", ReadMesh(data + "/cube41.msh")});
-  corpus.push_back({"house2", ReadMesh(data + "/house2/house2.node")});
-  corpus.push_back({"rand1 300", Generated(RandomMeshKind::kRand1, 300, 7)});
-  corpus.push_back({"rand2 400", Generated(RandomMeshKind::kRand2, 400, 8)});
+  std::vector<CorpusMesh> corpus = test::BaseCorpus();
   corpus.push_back({"uniform 300", Generated(RandomMeshKind::kUniform, 300, 9)});
   return corpus;
 }

@@ -94,3 +94,35 @@ TEST_CASE("RunStudy shares runs between experiments and pass rows follow the pas
   }
   CHECK_THROWS_AS(RunStudy({}, o), Error);
 }
+
+TEST_CASE("the beyond experiment sets the paper's pipeline, its cycles and the aggressive preset side by side") {
+  RandomMeshOptions g;
+  g.num_points = 400;
+  g.seed = 4;
+  std::vector<StudyInput> inputs;
+  inputs.push_back({"rand1-small", "rand1", GenerateRandomMesh(g)});
+  StudyOptions o;
+  o.experiments = {StudyExperiment::kBeyond};
+  o.smooth.threads = 1;
+  const StudySummary s = RunStudy(inputs, o);
+  REQUIRE(s.tables.size() == 1);
+  const StudyTable& t = s.tables.front();
+  CHECK(t.id == "rand1-small-beyond");
+  REQUIRE(t.rows.size() == 5);
+  const auto& runs = s.meshes.front().runs;
+  const auto after = [&](int row) { return runs[t.rows[row].run].after; };
+  std::set<int> distinct;
+  for (const StudyRow& r : t.rows) distinct.insert(r.run);
+  CHECK(distinct.size() == 5);
+  // Cycles keep the best cycle, so they are no worse than one cycle; the
+  // aggressive preset ends above the paper's pipeline on this mesh.
+  CHECK(after(2).min_dihedral >= after(1).min_dihedral);
+  CHECK(after(3).min_dihedral > after(1).min_dihedral);
+  CHECK(after(4).min_dihedral > after(1).min_dihedral);
+  for (int row = 1; row < 5; ++row) {
+    CHECK(after(row).inverted == 0);
+    CHECK(after(row).vertices == after(0).vertices);
+  }
+  CHECK(runs[t.rows[3].run].smooth == "aggressive");
+  CHECK(runs[t.rows[4].run].smooth == "aggressive-slide");
+}

@@ -1,0 +1,196 @@
+#include "mesh/improve/quality_schedule.h"
+
+#include <algorithm>
+#include <chrono>
+#include <limits>
+#include <utility>
+
+#include "mesh/core/enum_names.h"
+#include "mesh/smooth/boundary_slide.h"
+#include "mesh/smooth/vertex_smoother.h"
+
+namespace tetopt {
+
+const char* ToString(ScheduleTermination termination) {
+  switch (termination) {
+    case ScheduleTermination::kConverged: return "converged";
+    case ScheduleTermination::kRoundsDone: return "rounds_done";
+    case ScheduleTermination::kBudgetSpent: return "budget_spent";
+    case ScheduleTermination::kStopped: return "stopped";
+  }
+  return "unknown";
+}
+
+bool FromString(std::string_view name, ScheduleTermination* termination) {
+  return FromStringAmong(name,
+                         {ScheduleTermination::kConverged, ScheduleTermination::kRoundsDone,
+                          ScheduleTermination::kBudgetSpent, ScheduleTermination::kStopped},
+                         termination);
+}
+
+const char* ToString(BoundaryMode mode) { return mode == BoundaryMode::kSlide ? "slide" : "fixed"; }
+
+bool FromString(std::string_view name, BoundaryMode* mode) {
+  return FromStringAmong(name, {BoundaryMode::kFixed, BoundaryMode::kSlide}, mode);
+}
+
+namespace {
+
+struct Standing {
+  double worst = std::numeric_limits<double>::infinity();
+  double deficit = 0.0;
+};
+
+Standing Measure(const TetMesh& mesh, const quality::TetQuality& quality, double threshold) {
+  Standing s;
+  for (Index t = 0; t < mesh.NumTetSlots(); ++t) {
+    if (!mesh.IsLive(t)) continue;
+    const double q = TetQualityOf(mesh, quality, t);
+    s.worst = std::min(s.worst, q);
+    if (q < threshold) s.deficit += threshold - q;
+  }
+  return s;
+}
+
+}  // namespace
+
+ScheduleSummary RunQualitySchedule(TetMesh& mesh, SwapContext& context, const ScheduleOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  ScheduleSummary summary;
+  const quality::TetQuality& quality = options.reconnect.rules.quality;
+  const double threshold = options.reconnect.threshold;
+  Standing standing = Measure(mesh, quality, threshold);
+  summary.worst_before = standing.worst;
+  summary.deficit_before = standing.deficit;
+  ReconnectOptions reconnect = options.reconnect;
+  reconnect.stop = options.stop;
+  SmoothOptions smooth = options.smooth;
+  smooth.stop = nullptr;  // polled here, between moves
+  if (options.solver_max_iterations > 0) smooth.solver.max_iterations = options.solver_max_iterations;
+  const auto budget =
+      static_cast<std::int64_t>(options.smoothing_calls_per_vertex * static_cast<double>(mesh.NumVertices()));
+  const auto stopped = [&] { return options.stop != nullptr && options.stop->ShouldStop(); };
+
+  std::vector<std::pair<double, Index>> candidates;
+  std::vector<double> vertex_key(mesh.NumVertices());
+  double window = options.focus_window;
+  const auto release_floor = [&] {
+    if (!options.release_locked_floor || !(reconnect.rules.locked_floor > standing.worst)) return false;
+    reconnect.rules.locked_floor = -std::numeric_limits<double>::infinity();
+    summary.floor_released = 1;
+    return true;
+  };
+  summary.termination = ScheduleTermination::kRoundsDone;
+  for (int round = 0; round < options.max_rounds; ++round) {
+    ScheduleRound r;
+    r.reconnect = ReconnectPass(mesh, context, reconnect);
+    summary.reconnections += r.reconnect.Applied();
+    if (r.reconnect.termination == ReconnectTermination::kStopped) {
+      summary.termination = ScheduleTermination::kStopped;
+    } else {
+      // Focused smoothing: the vertices of the bad tets, worst tet first.
+      mesh.Compact();
+      const SmoothTopology topology = SmoothTopology::Build(mesh);
+      const auto smoother = MakeVertexSmoother(smooth, mesh, topology);
+      const bool slide = options.boundary == BoundaryMode::kSlide;
+      const SlideConstraints constraints =
+          slide ? SlideConstraints::Build(mesh, context.facets(), context.rules().tolerance) : SlideConstraints{};
+      BoundarySlider slider(smooth, mesh, topology, constraints, context.volume_budget(), context.volume_change());
+      // The smoother raises its own criterion's local minimum. When the
+      // decisions use another measure, a move must not lower that one's
+      // either, or the worst quality could fall: such a move is undone.
+      const bool check_decision_measure =
+          quality.is_custom() || quality.criterion() != smooth.spec.criterion || !smooth.spec.RequiresImprovement();
+      const auto local_min = [&](Index v) {
+        double m = std::numeric_limits<double>::infinity();
+        for (const Index t : topology.incidence.Of(v)) m = std::min(m, TetQualityOf(mesh, quality, t));
+        return m;
+      };
+      const double focus = std::min(threshold + options.threshold_margin, r.reconnect.worst_after + window);
+      for (int sweep = 0; sweep < options.smoothing_sweeps; ++sweep) {
+        std::fill(vertex_key.begin(), vertex_key.end(), std::numeric_limits<double>::infinity());
+        for (Index t = 0; t < mesh.NumTetSlots(); ++t) {
+          if (!mesh.IsLive(t)) continue;
+          const double q = TetQualityOf(mesh, quality, t);
+          if (!(q < focus)) continue;
+          for (const Index v : mesh.TetVertices(t)) vertex_key[v] = std::min(vertex_key[v], q);
+        }
+        candidates.clear();
+        for (Index v = 0; v < mesh.NumVertices(); ++v) {
+          if (vertex_key[v] < std::numeric_limits<double>::infinity() &&
+              (topology.IsMovable(v) || (slide && constraints.IsSlidable(v))))
+            candidates.emplace_back(vertex_key[v], v);
+        }
+        std::sort(candidates.begin(), candidates.end());
+        std::int64_t moved = 0;
+        for (const auto& [key, v] : candidates) {
+          if (summary.smoothing_calls >= budget) break;
+          if (stopped()) {
+            summary.termination = ScheduleTermination::kStopped;
+            break;
+          }
+          ++summary.smoothing_calls;
+          ++r.smoothing_calls;
+          const Eigen::Vector3d old_position = mesh.Point(v);
+          const double old_min = check_decision_measure ? local_min(v) : 0.0;
+          const bool on_boundary = !topology.IsMovable(v);
+          if ((on_boundary ? slider.Move(v) : smoother->Move(v)) != MoveResult::kApplied) continue;
+          if (check_decision_measure && !(local_min(v) >= old_min)) {
+            if (on_boundary) slider.Undo(v, old_position);
+            else mesh.SetPoint(v, old_position);
+            continue;
+          }
+          ++moved;
+          if (on_boundary) ++summary.boundary_moves;
+        }
+        r.smoothing_moves += moved;
+        if (moved == 0 || summary.termination == ScheduleTermination::kStopped) break;
+      }
+      summary.smoothing_moves += r.smoothing_moves;
+      if (slide) context.Spend(slider.volume_change() - context.volume_change());
+    }
+    const Standing after = Measure(mesh, quality, threshold);
+    r.worst = after.worst;
+    r.deficit = after.deficit;
+    summary.rounds.push_back(r);
+    if (summary.termination == ScheduleTermination::kStopped) break;
+    const bool worst_stalled = after.worst - standing.worst < options.min_worst_gain;
+    const bool deficit_stalled = standing.deficit - after.deficit <= options.min_deficit_gain * standing.deficit;
+    standing = after;
+    if (summary.smoothing_calls >= budget) {
+      summary.termination = ScheduleTermination::kBudgetSpent;
+      break;
+    }
+    const bool whole = !(r.reconnect.worst_after + window < threshold + options.threshold_margin);
+    if (worst_stalled && !whole) {
+      window *= 2.0;
+      continue;
+    }
+    // The locked floor kept tets of four fixed vertices from being created
+    // below the threshold while smoothing could still do better. Once the
+    // worst quality stalls, a locked tet above it is a gain.
+    if (worst_stalled && release_floor()) continue;
+    if (worst_stalled && deficit_stalled) {
+      summary.termination = ScheduleTermination::kConverged;
+      break;
+    }
+  }
+  // The same at the end, with one more reconnection pass.
+  if (summary.termination != ScheduleTermination::kStopped && release_floor()) {
+    ScheduleRound r;
+    r.reconnect = ReconnectPass(mesh, context, reconnect);
+    summary.reconnections += r.reconnect.Applied();
+    const Standing after = Measure(mesh, quality, threshold);
+    r.worst = after.worst;
+    r.deficit = after.deficit;
+    standing = after;
+    summary.rounds.push_back(r);
+  }
+  mesh.Compact();
+  summary.worst_after = standing.worst;
+  summary.deficit_after = standing.deficit;
+  summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return summary;
+}
+
+}  // namespace tetopt

@@ -1,0 +1,116 @@
+#include "mesh/reconnect/reconnect_pass.h"
+
+#include <algorithm>
+#include <functional>
+#include <limits>
+#include <queue>
+#include <utility>
+#include <vector>
+
+#include "mesh/core/enum_names.h"
+#include "mesh/reconnect/edge_removal.h"
+#include "mesh/reconnect/multi_face_removal.h"
+
+namespace tetopt {
+
+const char* ToString(ReconnectTermination termination) {
+  switch (termination) {
+    case ReconnectTermination::kQueueEmpty: return "queue_empty";
+    case ReconnectTermination::kOperationLimit: return "operation_limit";
+    case ReconnectTermination::kStopped: return "stopped";
+  }
+  return "unknown";
+}
+
+bool FromString(std::string_view name, ReconnectTermination* termination) {
+  return FromStringAmong(name,
+                         {ReconnectTermination::kQueueEmpty, ReconnectTermination::kOperationLimit,
+                          ReconnectTermination::kStopped},
+                         termination);
+}
+
+namespace {
+
+double MinQuality(const TetMesh& mesh, const quality::TetQuality& quality) {
+  double worst = std::numeric_limits<double>::infinity();
+  for (Index t = 0; t < mesh.NumTetSlots(); ++t) {
+    if (mesh.IsLive(t)) worst = std::min(worst, TetQualityOf(mesh, quality, t));
+  }
+  return worst;
+}
+
+}  // namespace
+
+ReconnectSummary ReconnectPass(TetMesh& mesh, SwapContext& context, const ReconnectOptions& options) {
+  ReconnectSummary summary;
+  const quality::TetQuality& quality = options.rules.quality;
+  using Entry = std::pair<double, Index>;
+  std::vector<Entry> heap;
+  double worst = std::numeric_limits<double>::infinity();
+  for (Index t = 0; t < mesh.NumTetSlots(); ++t) {
+    if (!mesh.IsLive(t)) continue;
+    const double q = TetQualityOf(mesh, quality, t);
+    worst = std::min(worst, q);
+    if (q < options.threshold) heap.emplace_back(q, t);
+  }
+  summary.worst_before = worst;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> queue(std::greater<>{}, std::move(heap));
+  const double limit = options.max_operations_per_tet * static_cast<double>(mesh.NumTets());
+  const double volume_start = context.volume_change();
+
+  Reconnection plan, best;
+  std::array<Index, kMaxNewTets> new_ids;
+  while (!queue.empty()) {
+    if (options.stop != nullptr && options.stop->ShouldStop()) {
+      summary.termination = ReconnectTermination::kStopped;
+      break;
+    }
+    if (static_cast<double>(summary.Applied()) >= limit) {
+      summary.termination = ReconnectTermination::kOperationLimit;
+      break;
+    }
+    const auto [key, t] = queue.top();
+    queue.pop();
+    if (!mesh.IsLive(t)) continue;
+    const double q = TetQualityOf(mesh, quality, t);
+    if (q != key) continue;  // the slot now holds another tet, queued on its own
+    ++summary.tets_tried;
+    bool found = false;
+    const auto consider = [&](ReconnectResult r) {
+      ++summary.plans[static_cast<int>(r)];
+      if (r == ReconnectResult::kApplied && (!found || plan.new_min > best.new_min)) {
+        best = plan;
+        found = true;
+      }
+    };
+    const Tet v = mesh.TetVertices(t);
+    if (options.edge_removal) {
+      for (const auto& e : kEdgeCorners)
+        consider(PlanEdgeRemoval(mesh, context, options.rules, t, v[e[0]], v[e[1]], &plan));
+    }
+    if (options.multi_face_removal) {
+      for (int f = 0; f < 4; ++f) {
+        if (!mesh.IsBoundaryFace(t, f)) consider(PlanMultiFaceRemoval(mesh, context, options.rules, t, f, &plan));
+      }
+    }
+    if (!found || ApplyReconnection(mesh, context, best, new_ids.data()) != ReconnectResult::kApplied) continue;
+    if (best.kind == ReconnectKind::kMultiFaceRemoval) {
+      ++summary.multi_face_removals;
+      ++summary.multi_face_by_size[best.size];
+    } else if (best.boundary) {
+      ++summary.boundary_edge_removals;
+    } else {
+      ++summary.edge_removals;
+      ++summary.edge_removals_by_size[best.size];
+    }
+    for (int i = 0; i < best.num_new; ++i) {
+      const double qn = TetQualityOf(mesh, quality, new_ids[i]);
+      if (qn < options.threshold) queue.emplace(qn, new_ids[i]);
+    }
+  }
+  summary.worst_after = MinQuality(mesh, quality);
+  summary.volume_change = context.volume_change() - volume_start;
+  return summary;
+}
+
+}  // namespace tetopt

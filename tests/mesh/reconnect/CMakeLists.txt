@@ -1,0 +1,4 @@
+# tests of mesh/reconnect/
+tetopt_add_test(test_edge_removal SOURCES test_edge_removal.cpp LIBS tetopt_mesh_reconnect tetopt_mesh_core)
+tetopt_add_test(test_multi_face_removal SOURCES test_multi_face_removal.cpp LIBS tetopt_mesh_reconnect tetopt_mesh_core)
+tetopt_add_test(test_reconnect_pass SOURCES test_reconnect_pass.cpp LIBS tetopt_mesh_improve tetopt_mesh_reconnect tetopt_mesh_generate tetopt_mesh_io tetopt_mesh_measure tetopt_mesh_core)
