@@ -73,16 +73,22 @@ ScheduleSummary RunQualitySchedule(TetMesh& mesh, SwapContext& context, const Sc
 
   std::vector<std::pair<double, Index>> candidates;
   std::vector<double> vertex_key(mesh.NumVertices());
+  // Vertices that changed in this round (moved, or of a new tet) and the
+  // active set of the next round's reconnection: those and their neighbours.
+  std::vector<char> changed(mesh.NumVertices(), 0), active;
   double window = options.focus_window;
   const auto release_floor = [&] {
     if (!options.release_locked_floor || !(reconnect.rules.locked_floor > standing.worst)) return false;
     reconnect.rules.locked_floor = -std::numeric_limits<double>::infinity();
     summary.floor_released = 1;
+    active.clear();  // every tet may have a plan now
     return true;
   };
   summary.termination = ScheduleTermination::kRoundsDone;
   for (int round = 0; round < options.max_rounds; ++round) {
     ScheduleRound r;
+    reconnect.active_vertices = active;
+    reconnect.touched_vertices = options.incremental ? &changed : nullptr;
     r.reconnect = ReconnectPass(mesh, context, reconnect);
     summary.reconnections += r.reconnect.Applied();
     if (r.reconnect.termination == ReconnectTermination::kStopped) {
@@ -141,6 +147,7 @@ ScheduleSummary RunQualitySchedule(TetMesh& mesh, SwapContext& context, const Sc
             continue;
           }
           ++moved;
+          changed[v] = 1;
           if (on_boundary) ++summary.boundary_moves;
         }
         r.smoothing_moves += moved;
@@ -148,6 +155,16 @@ ScheduleSummary RunQualitySchedule(TetMesh& mesh, SwapContext& context, const Sc
       }
       summary.smoothing_moves += r.smoothing_moves;
       if (slide) context.Spend(slider.volume_change() - context.volume_change());
+      if (options.incremental) {
+        // The next pass looks near the changes only (the topology is still this round's).
+        active.assign(mesh.NumVertices(), 0);
+        for (Index t = 0; t < mesh.NumTetSlots(); ++t) {
+          const Tet& tv = mesh.TetVertices(t);
+          if (changed[tv[0]] || changed[tv[1]] || changed[tv[2]] || changed[tv[3]])
+            for (const Index v : tv) active[v] = 1;
+        }
+        std::fill(changed.begin(), changed.end(), 0);
+      }
     }
     const Standing after = Measure(mesh, quality, threshold);
     r.worst = after.worst;
@@ -178,6 +195,7 @@ ScheduleSummary RunQualitySchedule(TetMesh& mesh, SwapContext& context, const Sc
   // The same at the end, with one more reconnection pass.
   if (summary.termination != ScheduleTermination::kStopped && release_floor()) {
     ScheduleRound r;
+    reconnect.active_vertices = active;
     r.reconnect = ReconnectPass(mesh, context, reconnect);
     summary.reconnections += r.reconnect.Applied();
     const Standing after = Measure(mesh, quality, threshold);

@@ -43,6 +43,10 @@ struct ScheduleOptions {
   /// minimum is. A round that does not raise the worst quality doubles the
   /// window: the worst tets are stuck, and their neighbours' turn has come.
   double focus_window = 0.1;
+  /// After the first round, a reconnection pass queues only tets near what
+  /// changed in the round before (a moved vertex, a new tet, or a vertex
+  /// sharing a tet with one); the end pass queues all again.
+  bool incremental = true;
   /// Most rounds.
   int max_rounds = 40;
   /// Iteration limit of each opt:<criterion> solve of the focused smoothing
@@ -52,7 +56,7 @@ struct ScheduleOptions {
   /// Smoothing sweeps per round over the selected vertices.
   int smoothing_sweeps = 2;
   /// Total smoothing calls allowed, as a multiple of the vertex count.
-  double smoothing_calls_per_vertex = 1.5;
+  double smoothing_calls_per_vertex = 1.0;
   /// A round whose window covers threshold + margin converges when it
   /// raises the worst quality by less than this (quality units)...
   double min_worst_gain = 1e-4;

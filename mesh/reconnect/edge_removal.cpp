@@ -164,9 +164,11 @@ ReconnectResult PlanEdgeRemoval(const TetMesh& mesh, const SwapContext& context,
   const double locked_limit = std::min(rules.locked_floor, worst_locked);
   bool locked_rejected = false;
   const auto& r = ring.vertices;
+  // A triangle no better than the ring's worst tet cannot be part of an
+  // improving triangulation: its second tet need not be scored.
   const RingTriangulation best = BestRingTriangulation(n, [&](int i, int j, int k) {
     const double q1 = NewTetScore(mesh, context, rules, {ea, r[i], r[j], r[k]}, locked_limit, &locked_rejected);
-    if (q1 == kForbidden) return kForbidden;
+    if (!(q1 > old_min)) return q1;
     return std::min(q1, NewTetScore(mesh, context, rules, {eb, r[i], r[k], r[j]}, locked_limit, &locked_rejected));
   });
   if (best.min_score == kForbidden)

@@ -51,7 +51,14 @@ ReconnectSummary ReconnectPass(TetMesh& mesh, SwapContext& context, const Reconn
     if (!mesh.IsLive(t)) continue;
     const double q = TetQualityOf(mesh, quality, t);
     worst = std::min(worst, q);
-    if (q < options.threshold) heap.emplace_back(q, t);
+    if (!(q < options.threshold)) continue;
+    if (!options.active_vertices.empty()) {
+      const Tet& v = mesh.TetVertices(t);
+      if (!(options.active_vertices[v[0]] || options.active_vertices[v[1]] || options.active_vertices[v[2]] ||
+            options.active_vertices[v[3]]))
+        continue;
+    }
+    heap.emplace_back(q, t);
   }
   summary.worst_before = worst;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> queue(std::greater<>{}, std::move(heap));
@@ -104,6 +111,8 @@ ReconnectSummary ReconnectPass(TetMesh& mesh, SwapContext& context, const Reconn
       ++summary.edge_removals_by_size[best.size];
     }
     for (int i = 0; i < best.num_new; ++i) {
+      if (options.touched_vertices != nullptr)
+        for (const Index v : best.new_tets[i]) (*options.touched_vertices)[v] = 1;
       const double qn = TetQualityOf(mesh, quality, new_ids[i]);
       if (qn < options.threshold) queue.emplace(qn, new_ids[i]);
     }

@@ -8,7 +8,9 @@
 
 #include <array>
 #include <cstdint>
+#include <span>
 #include <string_view>
+#include <vector>
 
 #include "mesh/core/run_limits.h"
 #include "mesh/reconnect/reconnection.h"
@@ -28,6 +30,14 @@ struct ReconnectOptions {
   /// Most operations applied, as a multiple of the tet count (a safety
   /// bound: each operation raises a local minimum, so the pass ends anyway).
   double max_operations_per_tet = 4.0;
+  /// If not empty (one flag per vertex), only tets with an active vertex
+  /// are queued at the start; new tets always are. A schedule passes the
+  /// vertices near what changed since its last pass: elsewhere every plan
+  /// would fail again.
+  std::span<const char> active_vertices;
+  /// If set (not owned, one flag per vertex), the vertices of every new tet
+  /// are flagged.
+  std::vector<char>* touched_vertices = nullptr;
   /// If set (not owned), polled before each queued tet.
   StopCheck* stop = nullptr;
 };
