@@ -68,16 +68,17 @@ struct QualityRow {
 
 Json QualityJson(const QualityReport& r) { return Json::parse(QualityReportJson(r)); }
 
-// "insphere,minmax" -> {kInSphere, kMinMax}; any order and length.
+// "insphere,minmax" -> {kInSphere, kMinMax}; any order and length; "none" -> {}.
 std::vector<SwapCriterion> ParseSwapSpec(const std::string& spec) {
   std::vector<SwapCriterion> criteria;
+  if (spec == "none") return criteria;
   std::size_t start = 0;
   for (;;) {
     const std::size_t comma = std::min(spec.find(',', start), spec.size());
     const std::string name = spec.substr(start, comma - start);
     SwapCriterion c;
     if (!FromString(name, &c))
-      throw Error("unknown swap criterion '" + name + "' in --swap " + spec + " (insphere, minmax)");
+      throw Error("unknown swap criterion '" + name + "' in --swap " + spec + " (insphere, minmax, none)");
     criteria.push_back(c);
     if (comma == spec.size()) return criteria;
     start = comma + 1;
@@ -373,7 +374,8 @@ void RunImprove(const ImproveArgs& a) {
                  summary.interior_vertices, summary.seconds);
     rows.push_back({label("smooth " + ToString(smooth_options.spec), k), summary.after});
   };
-  callbacks.on_schedule = [&](int, const ScheduleSummary& s) {
+  callbacks.on_schedule = [&](int k, const ScheduleSummary& s, const QualityReport& quality) {
+    rows.push_back({label("schedule", k), quality});
     std::fprintf(stderr,
                  "tetopt: schedule: %zu rounds, %s; %lld reconnections, %lld of %lld vertex moves accepted; "
                  "worst %s %.4g -> %.4g, %.4f s\n",
@@ -456,7 +458,8 @@ void RegisterImprove(CLI::App& app) {
   cmd->add_option("mesh", args->input, "Input mesh (.mesh .msh .vtk .vtu .node/.ele)")->required();
   cmd->add_option("-o,--output", args->output, "Output mesh")->required();
   cmd->add_option("--swap", args->swap,
-                  "Swap criteria in order: insphere, minmax, insphere,minmax or minmax,insphere");
+                  "Swap criteria in order: insphere, minmax, insphere,minmax or minmax,insphere; none: no "
+                  "swap stage (with --preset aggressive)");
   cmd->add_flag("--freeze-boundary", args->freeze_boundary, "Keep the boundary triangulation (no 2-2 swaps)");
   cmd->add_flag("--allow-worse", args->allow_worse,
                 "Write the pipeline's own result even if its worst angles are worse than the input's, and "

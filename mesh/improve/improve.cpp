@@ -184,7 +184,7 @@ ImproveSummary ImproveMesh(TetMesh& mesh, const ImproveOptions& options, const I
       NoteRegression(previous, cycle.schedule_quality, ref, summary);
       offer(cycle.schedule_quality, ref, true);
       previous = cycle.schedule_quality;
-      if (callbacks.on_schedule) callbacks.on_schedule(k, cycle.schedule);
+      if (callbacks.on_schedule) callbacks.on_schedule(k, cycle.schedule, cycle.schedule_quality);
     }
     cycle.after = options.schedule ? cycle.schedule_quality
                   : options.smooth ? cycle.smooth.after

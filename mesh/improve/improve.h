@@ -158,8 +158,8 @@ struct ImproveCallbacks {
   std::function<void(int cycle, const SmoothPassStats&)> on_smooth_pass;
   /// After each cycle's smoothing.
   std::function<void(int cycle, const SmoothSummary&)> on_smooth;
-  /// After each cycle's schedule.
-  std::function<void(int cycle, const ScheduleSummary&)> on_schedule;
+  /// After each cycle's schedule, with the mesh's quality after it.
+  std::function<void(int cycle, const ScheduleSummary&, const QualityReport&)> on_schedule;
 };
 
 /// Runs the cycles on mesh in place. Every stage keeps the guarantees of

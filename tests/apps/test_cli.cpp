@@ -158,6 +158,12 @@ TEST_CASE("improve --preset aggressive runs the schedule and beats the paper's p
   CHECK(j["swap"]["sequence"] == nlohmann::json::array({"insphere", "minmax"}));
   CHECK(after["min_dihedral"].get<double>() >= p["after"]["min_dihedral"].get<double>());
   CHECK(after["max_dihedral"].get<double>() <= before["max_dihedral"].get<double>());
+  // The table names the schedule's row.
+  const Run table = Tetopt("improve " + node + " -o " + (dir / "house2_table.mesh").string() +
+                           " --preset aggressive --swap none --boundary slide --threads 1");
+  REQUIRE(table.status == 0);
+  CHECK_THAT(table.out, Catch::Contains("schedule"));
+  CHECK_THAT(table.out, !Catch::Contains("swap insphere"));
 }
 
 TEST_CASE("bad presets and decision criteria are one-line errors") {
@@ -165,7 +171,8 @@ TEST_CASE("bad presets and decision criteria are one-line errors") {
   const fs::path mesh = dir / "preset_in.mesh";
   REQUIRE(Tetopt("generate rand1 --seed 2 -o " + mesh.string()).status == 0);
   const fs::path out = dir / "preset_out.mesh";
-  for (const std::string flags : {"--preset fast", "--preset aggressive --quality best"}) {
+  for (const std::string flags : {"--preset fast", "--preset aggressive --quality best", "--boundary slide",
+                                  "--preset aggressive --boundary sliding", "--swap none,minmax"}) {
     const Run r = Tetopt("improve " + mesh.string() + " -o " + out.string() + " " + flags);
     INFO(flags);
     CHECK(r.status != 0);
