@@ -14,6 +14,8 @@ tetopt=./build/apps/tetopt
 $tetopt generate rand1 --seed 1 -o "$out/rand1.mesh"
 $tetopt improve "$out/rand1.mesh" -o "$out/rand1-improved.mesh" \
   --swap insphere,minmax --smooth opt:maxmin-sine --passes 6 --json "$out/rand1-report.json"
+# Beyond the paper: edge removal, multi-face removal and focused smoothing (docs/RECONNECT.md).
+$tetopt improve "$out/rand1.mesh" -o "$out/rand1-aggressive.mesh" --preset aggressive --json "$out/rand1-aggressive.json"
 $tetopt quality "$out/rand1.mesh" --svg "$out/rand1-before.svg" --log > /dev/null
 $tetopt quality "$out/rand1-improved.mesh" --svg "$out/rand1-after.svg" --log > /dev/null
 echo "meshes, report and histograms are in $out/"
