@@ -188,6 +188,7 @@ Json ScheduleJson(const ImproveArgs& a, const ScheduleSummary& s) {
   j["smoothing_calls"] = s.smoothing_calls;
   j["boundary"] = a.boundary;
   j["boundary_moves"] = s.boundary_moves;
+  j["locked_floor_released"] = s.floor_released != 0;
   j["seconds"] = s.seconds;
   Json rounds = Json::array();
   for (const ScheduleRound& r : s.rounds) {

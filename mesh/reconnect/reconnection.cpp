@@ -37,6 +37,10 @@ const char* ToString(ReconnectKind kind) {
   return kind == ReconnectKind::kEdgeRemoval ? "edge_removal" : "multi_face_removal";
 }
 
+bool FromString(std::string_view name, ReconnectKind* kind) {
+  return FromStringAmong(name, {ReconnectKind::kEdgeRemoval, ReconnectKind::kMultiFaceRemoval}, kind);
+}
+
 double TetQualityOf(const TetMesh& mesh, const quality::TetQuality& quality, Index t) {
   const Tet& v = mesh.TetVertices(t);
   return quality(mesh.Point(v[0]), mesh.Point(v[1]), mesh.Point(v[2]), mesh.Point(v[3]));

@@ -34,7 +34,9 @@ enum class ReconnectKind {
   kEdgeRemoval,       ///< n tets around an edge -> 2n - 4 (boundary edge: m tets -> 2m - 2)
   kMultiFaceRemoval,  ///< 2k tets on k faces sandwiched between two vertices -> k + 2 around a new edge
 };
+/// "edge_removal" or "multi_face_removal".
 const char* ToString(ReconnectKind kind);
+bool FromString(std::string_view name, ReconnectKind* kind);
 
 /// Limits of the fixed-size plans (no allocation).
 inline constexpr int kMaxRing = 10;      ///< most ring vertices of an edge removal

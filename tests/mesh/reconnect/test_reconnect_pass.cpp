@@ -216,3 +216,29 @@ TEST_CASE("with sliding, boundary vertices stay on their facets and segments and
     }
   }
 }
+
+TEST_CASE("the reconnection and schedule enums round-trip through their names", "[reconnect]") {
+  const auto round_trip = [](auto value, std::string_view bogus) {
+    decltype(value) parsed{};
+    REQUIRE(FromString(ToString(value), &parsed));
+    CHECK(parsed == value);
+    decltype(value) unchanged = value;
+    CHECK_FALSE(FromString(bogus, &unchanged));
+    CHECK(unchanged == value);
+  };
+  for (int i = 0; i < kNumReconnectResults; ++i) round_trip(static_cast<ReconnectResult>(i), "bogus");
+  round_trip(ReconnectKind::kEdgeRemoval, "edge");
+  round_trip(ReconnectKind::kMultiFaceRemoval, "faces");
+  for (const ReconnectTermination t : {ReconnectTermination::kQueueEmpty, ReconnectTermination::kOperationLimit,
+                                       ReconnectTermination::kStopped})
+    round_trip(t, "empty");
+  for (const ScheduleTermination t : {ScheduleTermination::kConverged, ScheduleTermination::kRoundsDone,
+                                      ScheduleTermination::kBudgetSpent, ScheduleTermination::kStopped})
+    round_trip(t, "done");
+  round_trip(BoundaryMode::kFixed, "sliding");
+  round_trip(BoundaryMode::kSlide, "");
+  for (const SlideKind k : {SlideKind::kInterior, SlideKind::kFacet, SlideKind::kSegment, SlideKind::kFixed})
+    round_trip(k, "corner");
+  CHECK(std::string(ToString(ReconnectResult::kNoImprovement)) == "no_improvement");
+  CHECK(std::string(ToString(BoundaryMode::kSlide)) == "slide");
+}
