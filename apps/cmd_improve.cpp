@@ -57,6 +57,7 @@ struct ImproveArgs {
   std::string quality = "maxmin-sine";  ///< --quality: the reconnection decisions' criterion
   ScheduleOptions schedule;  ///< --schedule-* overrides of the aggressive preset
   std::string boundary = "fixed";  ///< --boundary: fixed or slide (aggressive preset)
+  std::string schedule_flag;  ///< the first --quality / --schedule-* flag given, if any
 };
 
 /// A quality snapshot for the table: which stage it follows and the report.
@@ -303,6 +304,7 @@ void RunImprove(const ImproveArgs& a) {
     throw Error("unknown boundary mode '" + a.boundary + "' in --boundary (fixed, slide)");
   if (boundary_mode == BoundaryMode::kSlide && !aggressive)
     throw Error("--boundary slide works with --preset aggressive only");
+  if (!a.schedule_flag.empty() && !aggressive) throw Error(a.schedule_flag + " works with --preset aggressive only");
   if (boundary_mode == BoundaryMode::kSlide && a.freeze_boundary)
     throw Error("--boundary slide and --freeze-boundary contradict each other");
   quality::Criterion decision_criterion;
@@ -544,7 +546,13 @@ void RegisterImprove(CLI::App& app) {
                   "On Ctrl-C (SIGINT): 'save' writes the mesh improved so far, 'discard' writes nothing; "
                   "both stop at the next safe point and exit 130")
       ->capture_default_str();
-  cmd->callback([args] { RunImprove(*args); });
+  cmd->callback([args, cmd] {
+    for (const char* flag : {"--quality", "--schedule-threshold", "--schedule-margin", "--schedule-window",
+                             "--schedule-rounds", "--schedule-budget", "--schedule-sweeps", "--schedule-iterations"}) {
+      if (cmd->count(flag) > 0 && args->schedule_flag.empty()) args->schedule_flag = flag;
+    }
+    RunImprove(*args);
+  });
 }
 
 }  // namespace tetopt::app

@@ -107,6 +107,10 @@ bool NoWorseThan(const QualityReport& after, const QualityReport& before) {
 ImproveSummary ImproveMesh(TetMesh& mesh, const ImproveOptions& options, const ImproveCallbacks& callbacks) {
   if (options.cycles < 1)
     throw Error("improve: the number of cycles must be >= 1, got " + std::to_string(options.cycles));
+  if (options.schedule) {
+    const std::string problem = CheckScheduleOptions(options.schedule_options);
+    if (!problem.empty()) throw Error("improve: " + problem);
+  }
   const auto start = std::chrono::steady_clock::now();
   ImproveSummary summary;
   summary.before = ComputeQualityReport(mesh, options.threads);

@@ -163,8 +163,8 @@ struct ImproveCallbacks {
 };
 
 /// Runs the cycles on mesh in place. Every stage keeps the guarantees of
-/// SwapFaces and SmoothMesh. Throws tetopt::Error if options.cycles < 1 or
-/// the smoothing options are invalid.
+/// SwapFaces and SmoothMesh. Throws tetopt::Error if options.cycles < 1,
+/// or the smoothing or (with `schedule`) the schedule options are invalid.
 ImproveSummary ImproveMesh(TetMesh& mesh, const ImproveOptions& options,
                            const ImproveCallbacks& callbacks = {});
 

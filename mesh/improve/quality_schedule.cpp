@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <sstream>
+#include <string>
 #include <limits>
 #include <utility>
 
@@ -32,6 +35,28 @@ const char* ToString(BoundaryMode mode) { return mode == BoundaryMode::kSlide ? 
 
 bool FromString(std::string_view name, BoundaryMode* mode) {
   return FromStringAmong(name, {BoundaryMode::kFixed, BoundaryMode::kSlide}, mode);
+}
+
+std::string CheckScheduleOptions(const ScheduleOptions& o) {
+  const auto bad = [](const char* field, double value, const char* rule) {
+    std::ostringstream text;
+    text << field << " must be " << rule << ", got " << value;
+    return text.str();
+  };
+  if (std::isnan(o.reconnect.threshold)) return bad("the threshold", o.reconnect.threshold, "a number");
+  if (!(o.threshold_margin >= 0.0 && std::isfinite(o.threshold_margin)))
+    return bad("the threshold margin", o.threshold_margin, "finite and >= 0");
+  if (!(o.focus_window > 0.0)) return bad("the focus window", o.focus_window, "> 0");
+  if (o.max_rounds < 0) return bad("the number of rounds", o.max_rounds, ">= 0");
+  if (o.smoothing_sweeps < 0) return bad("the number of smoothing sweeps", o.smoothing_sweeps, ">= 0");
+  if (!(o.smoothing_calls_per_vertex >= 0.0 && std::isfinite(o.smoothing_calls_per_vertex)))
+    return bad("the smoothing budget", o.smoothing_calls_per_vertex, "finite and >= 0");
+  if (o.solver_max_iterations < 0) return bad("the solver iteration limit", o.solver_max_iterations, ">= 0");
+  if (!(o.min_worst_gain >= 0.0) || !(o.min_deficit_gain >= 0.0))
+    return bad("the convergence gains", std::min(o.min_worst_gain, o.min_deficit_gain), ">= 0");
+  if (!(o.reconnect.max_operations_per_tet >= 0.0))
+    return bad("the operation limit per tet", o.reconnect.max_operations_per_tet, ">= 0");
+  return {};
 }
 
 namespace {

@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -103,6 +104,10 @@ struct ScheduleSummary {
   int floor_released = 0;            ///< 1 if the locked floor was dropped (release_locked_floor)
   double seconds = 0.0;
 };
+
+/// An empty string if the options are usable, otherwise what is wrong with
+/// the first bad one, naming its field (for the API boundary to report).
+std::string CheckScheduleOptions(const ScheduleOptions& options);
 
 /// Runs the schedule on mesh in place, with context built for this mesh.
 /// Boundary vertices move only with BoundaryMode::kSlide, and then only

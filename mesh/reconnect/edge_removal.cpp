@@ -124,7 +124,7 @@ ReconnectResult PlanEdgeRemoval(const TetMesh& mesh, const SwapContext& context,
     if (mesh.Region(ti) != region) return ReconnectResult::kConstrained;
     const double q = TetQualityOf(mesh, rules.quality, ti);
     old_min = std::min(old_min, q);
-    if (IsLocked(context, mesh.TetVertices(ti))) worst_locked = std::min(worst_locked, q);
+    if (context.IsLocked(mesh.TetVertices(ti))) worst_locked = std::min(worst_locked, q);
     // The face (a, b, ring[i + 1]) between tet i and tet i + 1 disappears.
     if (ring.closed || i + 1 < ring.num_tets) {
       const int f = CornerOf(mesh.TetVertices(ti), ring.vertices[i]);

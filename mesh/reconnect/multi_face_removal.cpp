@@ -90,7 +90,7 @@ ReconnectResult PlanMultiFaceRemoval(const TetMesh& mesh, const SwapContext& con
   double worst_locked = std::numeric_limits<double>::infinity();
   for (int i = 0; i < n; ++i) {
     for (const Index ti : {faces[i].ta, faces[i].tb}) {
-      if (IsLocked(context, mesh.TetVertices(ti)))
+      if (context.IsLocked(mesh.TetVertices(ti)))
         worst_locked = std::min(worst_locked, TetQualityOf(mesh, rules.quality, ti));
     }
   }

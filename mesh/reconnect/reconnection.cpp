@@ -46,10 +46,6 @@ double TetQualityOf(const TetMesh& mesh, const quality::TetQuality& quality, Ind
   return quality(mesh.Point(v[0]), mesh.Point(v[1]), mesh.Point(v[2]), mesh.Point(v[3]));
 }
 
-bool IsLocked(const SwapContext& context, const Tet& v) {
-  return context.IsFixed(v[0]) && context.IsFixed(v[1]) && context.IsFixed(v[2]) && context.IsFixed(v[3]);
-}
-
 double NewTetScore(const TetMesh& mesh, const SwapContext& context, const ReconnectRules& rules, const Tet& v,
                    double locked_limit, bool* locked_rejected) {
   constexpr double kForbidden = -std::numeric_limits<double>::infinity();
@@ -60,7 +56,7 @@ double NewTetScore(const TetMesh& mesh, const SwapContext& context, const Reconn
   if (!CertainlyPositive(p0, p1, p2, p3) || Orient3d(p0, p1, p2, p3) <= 0) return kForbidden;
   const double q = rules.quality(p0, p1, p2, p3);
   if (!std::isfinite(q)) return kForbidden;
-  if (q < locked_limit && IsLocked(context, v)) {
+  if (q < locked_limit && context.IsLocked(v)) {
     *locked_rejected = true;
     return kForbidden;
   }

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <limits>
 #include <string_view>
 
 #include "mesh/core/tet_mesh.h"
@@ -54,7 +55,7 @@ struct ReconnectRules {
   /// A new tet whose four vertices are fixed (SwapContext::IsFixed) must
   /// reach this quality, or the worst fixed tet removed, whichever is lower
   /// (quality units): smoothing can never repair it. -infinity: no floor.
-  double locked_floor = -1e300;
+  double locked_floor = -std::numeric_limits<double>::infinity();
   /// No boundary edge removal: the boundary triangulation stays as it is.
   bool freeze_boundary = false;
 };
@@ -87,9 +88,6 @@ ReconnectResult ApplyReconnection(TetMesh& mesh, SwapContext& context, const Rec
 
 /// The quality of tet t of mesh by rules.quality.
 double TetQualityOf(const TetMesh& mesh, const quality::TetQuality& quality, Index t);
-
-/// True if every vertex of tet v is fixed in context.
-bool IsLocked(const SwapContext& context, const Tet& v);
 
 /// The corner of tet v that holds vertex x, or -1.
 inline int CornerOf(const Tet& v, Index x) {

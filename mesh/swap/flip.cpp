@@ -143,20 +143,17 @@ double MinSine(const TetMesh& mesh, const Tet& v) {
 // must reach the context's locked floor unless a locked tet removed was
 // already below it.
 bool CreatesLockedSliver(const TetMesh& mesh, const SwapContext& context, const FaceConfig& c) {
-  const auto locked = [&](const Tet& v) {
-    return context.IsFixed(v[0]) && context.IsFixed(v[1]) && context.IsFixed(v[2]) && context.IsFixed(v[3]);
-  };
   double limit = -1.0;
   for (int i = 0; i < c.num_new; ++i) {
     const Tet& v = c.new_tets[i];
-    if (!locked(v)) continue;
+    if (!context.IsLocked(v)) continue;
     if (limit < 0.0) {
       double worst_old = 2.0, worst_locked = 2.0;
       for (int k = 0; k < c.num_old; ++k) {
         const Tet& old = mesh.TetVertices(c.old_tets[k]);
         const double q = MinSine(mesh, old);
         worst_old = std::min(worst_old, q);
-        if (locked(old)) worst_locked = std::min(worst_locked, q);
+        if (context.IsLocked(old)) worst_locked = std::min(worst_locked, q);
       }
       limit = std::max(worst_old, std::min(context.locked_floor(), worst_locked));
     }

@@ -51,6 +51,8 @@ class SwapContext {
   /// or a face between regions (TetMesh::BoundaryVertexFlags). A tet whose
   /// four vertices are fixed can never be repaired by smoothing.
   bool IsFixed(Index v) const { return fixed_[v] != 0; }
+  /// True if all four vertices of tet v are fixed: no smoothing can change it.
+  bool IsLocked(const Tet& v) const { return IsFixed(v[0]) && IsFixed(v[1]) && IsFixed(v[2]) && IsFixed(v[3]); }
 
   /// The smallest dihedral sine a new tet of four fixed vertices must have,
   /// unless a fixed tet it replaces was already below it (0: no floor

@@ -172,7 +172,9 @@ TEST_CASE("bad presets and decision criteria are one-line errors") {
   REQUIRE(Tetopt("generate rand1 --seed 2 -o " + mesh.string()).status == 0);
   const fs::path out = dir / "preset_out.mesh";
   for (const std::string flags : {"--preset fast", "--preset aggressive --quality best", "--boundary slide",
-                                  "--preset aggressive --boundary sliding", "--swap none,minmax"}) {
+                                  "--preset aggressive --boundary sliding", "--swap none,minmax",
+                                  "--schedule-threshold 0.5", "--preset aggressive --schedule-rounds -1",
+                                  "--preset aggressive --schedule-window 0", "--preset aggressive --schedule-threshold nan"}) {
     const Run r = Tetopt("improve " + mesh.string() + " -o " + out.string() + " " + flags);
     INFO(flags);
     CHECK(r.status != 0);

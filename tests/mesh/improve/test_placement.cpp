@@ -21,6 +21,7 @@
 #include "test_budget.h"
 
 #include "mesh_invariants.h"
+#include "placement.h"
 
 using namespace tetopt;
 using Eigen::Vector3d;
@@ -37,19 +38,8 @@ struct Placement {
   int digits = 17;
 };
 
-double Written(double x, int digits) {
-  char text[64];
-  std::snprintf(text, sizeof text, "%.*e", digits - 1, x);
-  return std::strtod(text, nullptr);
-}
-
 TetMesh Place(const TetMesh& mesh, const Placement& p) {
-  MeshData d = mesh.ToData();
-  for (Vector3d& x : d.points) {
-    const Vector3d y = p.scale * (p.rotation * x) + p.shift;
-    x = {Written(y.x(), p.digits), Written(y.y(), p.digits), Written(y.z(), p.digits)};
-  }
-  return TetMesh::Build(std::move(d));
+  return test::Placed(mesh, p.rotation, p.shift, p.scale, p.digits);
 }
 
 // Five rotations, uniformly random (unit quaternions), the same every run.

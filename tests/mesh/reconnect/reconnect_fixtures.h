@@ -1,4 +1,4 @@
-// Small meshes for the reconnection tests, and placements of them.
+// Small meshes and measures for the reconnection tests (placements: placement.h).
 #pragma once
 
 #include <algorithm>
@@ -11,33 +11,10 @@
 #include <Eigen/Geometry>
 
 #include "mesh/core/tet_mesh.h"
+#include "placement.h"
 #include "mesh/reconnect/reconnection.h"
 
 namespace tetopt::test {
-
-/// x rounded to `digits` significant digits, as a file would hold it.
-inline double Written(double x, int digits) {
-  char text[64];
-  std::snprintf(text, sizeof text, "%.*e", digits - 1, x);
-  return std::strtod(text, nullptr);
-}
-
-/// The points moved by x -> scale * R x + shift, each coordinate written
-/// with `digits` significant digits.
-inline std::vector<Eigen::Vector3d> Placed(std::vector<Eigen::Vector3d> points, const Eigen::Matrix3d& rotation,
-                                           const Eigen::Vector3d& shift, double scale, int digits) {
-  for (Eigen::Vector3d& x : points) {
-    const Eigen::Vector3d y = scale * (rotation * x) + shift;
-    x = {Written(y.x(), digits), Written(y.y(), digits), Written(y.z(), digits)};
-  }
-  return points;
-}
-
-/// A rotation that moves every axis-aligned plane off the axes.
-inline Eigen::Matrix3d TiltedRotation() {
-  return (Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitX()) * Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()))
-      .toRotationMatrix();
-}
 
 /// Builds a mesh, orienting each tet positively first (so fixtures need not care).
 inline TetMesh BuildOriented(std::vector<Eigen::Vector3d> points, std::vector<Tet> tets) {

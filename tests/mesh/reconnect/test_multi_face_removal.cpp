@@ -107,6 +107,7 @@ TEST_CASE("multi-face removal never removes a fan's centre vertex", "[multi_face
     fan.push_back({std::cos(i * M_PI / 3), std::sin(i * M_PI / 3), 0});
     tris.push_back({0, 1 + i, 1 + (i + 1) % 6});
   }
+  int applied = 0;
   for (const double h : {0.1, 0.5, 2.0}) {
     TetMesh mesh = Sandwich(h, fan, tris);
     SwapContext context(mesh);
@@ -115,6 +116,7 @@ TEST_CASE("multi-face removal never removes a fan's centre vertex", "[multi_face
     const ReconnectResult r = PlanMultiFaceRemoval(mesh, context, {}, t, f, &plan);
     INFO("h " << h << " " << ToString(r));
     if (r != ReconnectResult::kApplied) continue;
+    ++applied;
     CHECK(plan.size < 6);
     REQUIRE(ApplyReconnection(mesh, context, plan) == ReconnectResult::kApplied);
     CHECK(mesh.CheckConsistency().empty());
@@ -124,6 +126,7 @@ TEST_CASE("multi-face removal never removes a fan's centre vertex", "[multi_face
     mesh.VertexStar(2, star);
     CHECK(!star.empty());
   }
+  CHECK(applied > 0);  // some sandwich improves, so the refusal above was exercised
 }
 
 TEST_CASE("multi-face removal keeps region boundaries and boundary faces", "[multi_face]") {

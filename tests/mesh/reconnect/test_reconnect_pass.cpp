@@ -30,20 +30,14 @@ namespace {
 using test::CorpusMesh;
 using test::Generated;
 
-TetMesh Moved(const TetMesh& mesh, const Eigen::Matrix3d& rotation, const Vector3d& shift, double scale, int digits) {
-  MeshData d = mesh.ToData();
-  d.points = test::Placed(d.points, rotation, shift, scale, digits);
-  return TetMesh::Build(std::move(d));
-}
-
 std::vector<CorpusMesh> Corpus() {
   std::vector<CorpusMesh> corpus = test::BaseCorpus();
   const TetMesh r1 = corpus[3].mesh;  // rand1 300
   const Eigen::Matrix3d tilt = test::TiltedRotation();
-  corpus.push_back({"rand1 300 rotated, 17 digits", Moved(r1, tilt, Vector3d::Zero(), 1.0, 17)});
-  corpus.push_back({"rand1 300 rotated, 9 digits", Moved(r1, tilt, Vector3d::Zero(), 1.0, 9)});
-  corpus.push_back({"rand1 300 translated, 17 digits", Moved(r1, Eigen::Matrix3d::Identity(), {1000, -2000, 500}, 1.0, 17)});
-  corpus.push_back({"rand1 300 scaled by 1e-3, 9 digits", Moved(r1, Eigen::Matrix3d::Identity(), Vector3d::Zero(), 1e-3, 9)});
+  corpus.push_back({"rand1 300 rotated, 17 digits", test::Placed(r1, tilt, Vector3d::Zero(), 1.0, 17)});
+  corpus.push_back({"rand1 300 rotated, 9 digits", test::Placed(r1, tilt, Vector3d::Zero(), 1.0, 9)});
+  corpus.push_back({"rand1 300 translated, 17 digits", test::Placed(r1, Eigen::Matrix3d::Identity(), {1000, -2000, 500}, 1.0, 17)});
+  corpus.push_back({"rand1 300 scaled by 1e-3, 9 digits", test::Placed(r1, Eigen::Matrix3d::Identity(), Vector3d::Zero(), 1e-3, 9)});
   return corpus;
 }
 

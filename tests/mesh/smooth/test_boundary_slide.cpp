@@ -12,26 +12,12 @@
 #include "mesh/generate/random_mesh.h"
 #include "mesh/smooth/boundary_slide.h"
 #include "mesh_invariants.h"
+#include "placement.h"
 
 using namespace tetopt;
 using Eigen::Vector3d;
 
 namespace {
-
-double Written(double x, int digits) {
-  char text[64];
-  std::snprintf(text, sizeof text, "%.*e", digits - 1, x);
-  return std::strtod(text, nullptr);
-}
-
-TetMesh Placed(const TetMesh& mesh, const Eigen::Matrix3d& r, int digits) {
-  MeshData d = mesh.ToData();
-  for (Vector3d& x : d.points) {
-    const Vector3d y = r * x;
-    x = {Written(y.x(), digits), Written(y.y(), digits), Written(y.z(), digits)};
-  }
-  return TetMesh::Build(std::move(d));
-}
 
 // How many of x's coordinates lie on the unit cube's faces.
 int OnFaces(const Vector3d& x) {
@@ -46,16 +32,15 @@ TEST_CASE("sliding classifies the cube's corners, edges and faces on any placeme
   RandomMeshOptions o;
   o.num_points = 400;
   const TetMesh cube = GenerateRandomMesh(o);
-  const Eigen::Matrix3d tilt =
-      (Eigen::AngleAxisd(0.7, Vector3d::UnitX()) * Eigen::AngleAxisd(0.3, Vector3d::UnitZ())).toRotationMatrix();
+  const Eigen::Matrix3d tilt = test::TiltedRotation();
   struct Case {
     const char* name;
     TetMesh mesh;
     Eigen::Matrix3d rotation;
   };
   for (const Case& c : {Case{"unit cube", cube, Eigen::Matrix3d::Identity()},
-                        Case{"rotated, 17 digits", Placed(cube, tilt, 17), tilt},
-                        Case{"rotated, 9 digits", Placed(cube, tilt, 9), tilt}}) {
+                        Case{"rotated, 17 digits", test::Placed(cube, tilt, Vector3d::Zero(), 1.0, 17), tilt},
+                        Case{"rotated, 9 digits", test::Placed(cube, tilt, Vector3d::Zero(), 1.0, 9), tilt}}) {
     INFO(c.name);
     const BoundaryFacets facets(c.mesh, kDefaultCoplanarTolerance);
     CHECK(facets.NumFacets() == 6);
