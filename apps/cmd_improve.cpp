@@ -469,7 +469,8 @@ void RegisterImprove(CLI::App& app) {
                 "smooth without the angle band (the paper's methods as published, for studies)");
   cmd->add_option("--coplanar-tolerance", args->coplanar.tolerance,
                   "Fold angle in radians below which swapping treats four points as coplanar, and "
-                  "boundary triangles as one planar facet (0: exact coplanarity only)")
+                  "boundary triangles as one planar facet (0: exact coplanarity only; at most pi/4)")
+      ->check(CLI::Range(0.0, M_PI / 4))
       ->capture_default_str();
   cmd->add_option("--volume-budget", args->coplanar.volume_budget,
                   "Largest net change of the domain's volume, relative, that boundary 2-2 swaps of "

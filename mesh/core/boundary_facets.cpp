@@ -44,6 +44,7 @@ BoundaryFacets::BoundaryFacets(const TetMesh& mesh, double tolerance) : toleranc
     }
   }
   std::sort(uses.begin(), uses.end());
+  const double sine = std::sin(std::min(tolerance, M_PI / 2));
   std::vector<int> parent(nb);
   std::iota(parent.begin(), parent.end(), 0);
   for (std::size_t i = 0; i + 1 < uses.size(); ++i) {
@@ -60,8 +61,11 @@ BoundaryFacets::BoundaryFacets(const TetMesh& mesh, double tolerance) : toleranc
       if (t[k] == q && t[(k + 1) % 3] == p) std::swap(p, q);
     const Eigen::Vector3d &pp = mesh.Point(p), &pq = mesh.Point(q);
     const Eigen::Vector3d &pa = mesh.Point(x.apex), &pb = mesh.Point(y.apex);
-    const bool coplanar = Orient3d(pp, pq, pa, pb) == 0 && FoldAngle(pp, pq, pa, pb) < M_PI / 2;
-    if (coplanar || FoldAngle(pp, pq, pa, pb) <= tolerance) parent[Find(parent, x.face)] = Find(parent, y.face);
+    // Exactly coplanar and not folded back (a fold below pi / 2), or folded
+    // within the tolerance.
+    const bool join = Orient3d(pp, pq, pa, pb) == 0 ? WithinFoldSine(pp, pq, pa, pb, 1.0)
+                                                     : WithinFoldSine(pp, pq, pa, pb, sine);
+    if (join) parent[Find(parent, x.face)] = Find(parent, y.face);
   }
 
   facet_of_.assign(nb, -1);

@@ -43,14 +43,20 @@ inline double FoldAngle(const Eigen::Vector3d& p, const Eigen::Vector3d& q, cons
 /// FoldAngle(p, q, a, b) <= tolerance (radians, below pi / 2), without the
 /// square roots and the arc tangent: the normals' dot product is positive
 /// and the squared sine of their angle is at most sin^2(tolerance).
-inline bool WithinFold(const Eigen::Vector3d& p, const Eigen::Vector3d& q, const Eigen::Vector3d& a,
-                       const Eigen::Vector3d& b, double tolerance) {
+/// WithinFold with sin(tolerance) given, for callers that test many folds.
+inline bool WithinFoldSine(const Eigen::Vector3d& p, const Eigen::Vector3d& q, const Eigen::Vector3d& a,
+                           const Eigen::Vector3d& b, double sin_tolerance) {
   const Eigen::Vector3d pq = q - p;
   const Eigen::Vector3d na = pq.cross(a - p);
   const Eigen::Vector3d nb = pq.cross(q - b);
   if (!(na.dot(nb) > 0.0)) return false;
-  const double s = std::sin(tolerance);
-  return na.cross(nb).squaredNorm() <= s * s * (na.squaredNorm() * nb.squaredNorm());
+  const double s2 = sin_tolerance * sin_tolerance;
+  return na.cross(nb).squaredNorm() <= s2 * (na.squaredNorm() * nb.squaredNorm());
+}
+
+inline bool WithinFold(const Eigen::Vector3d& p, const Eigen::Vector3d& q, const Eigen::Vector3d& a,
+                       const Eigen::Vector3d& b, double tolerance) {
+  return WithinFoldSine(p, q, a, b, std::sin(tolerance));
 }
 
 /// True if a tet's volume determinant det, rounded, with absolute-value
@@ -75,17 +81,23 @@ inline bool CertainlyPositive(const Eigen::Vector3d& a, const Eigen::Vector3d& b
   return CertainlyPositive(det, permanent);
 }
 
-/// A necessary condition for FoldAngle(p, q, a, b) <= tolerance, from the
-/// rounded determinant det = Orient3d-determinant of (a, p, q, b) and M, the
-/// largest coordinate difference among p - a, q - a and b - a (both as
-/// Orient3dFan gives them). The fold's sine is |det| |pq| / (|n_a| |n_b|)
+/// The bound B of a necessary condition |det| <= B for
+/// FoldAngle(p, q, a, b) <= tolerance, with det the rounded Orient3d
+/// determinant of (a, p, q, b) and M = max_difference the largest
+/// coordinate difference among p - a, q - a and b - a (both as Orient3dFan
+/// gives them). The fold's sine is |det| |pq| / (|n_a| |n_b|)
 /// and |n_a| |n_b| / |pq| <= |pq| |a - p| |b - q| <= 12 sqrt(3) M^3, so a
 /// fold within tolerance needs |det| <= 21 tolerance M^3 (plus the
 /// determinant's rounding, below 1e-14 M^3). Nearly every face fails it
 /// and skips the exact fold.
-inline bool MaybeFolded(double det, double max_difference, double tolerance) {
+inline double MaybeFoldedBound(double max_difference, double tolerance) {
   const double m3 = max_difference * max_difference * max_difference;
-  return std::abs(det) <= (21.0 * tolerance + 1e-14) * m3;
+  return (21.0 * tolerance + 1e-14) * m3;
+}
+
+/// |det| within MaybeFoldedBound: the test for one determinant.
+inline bool MaybeFolded(double det, double max_difference, double tolerance) {
+  return std::abs(det) <= MaybeFoldedBound(max_difference, tolerance);
 }
 
 }  // namespace tetopt

@@ -57,17 +57,6 @@ StopCheck::StopCheck(RunLimits limits)
 
 double StopCheck::ElapsedSeconds() const { return 1e-9 * static_cast<double>(NowNs() - start_ns_); }
 
-bool StopCheck::ShouldStop() {
-  if (reason_ != StopReason::kNone) return true;
-  if (limits_.interrupted && limits_.interrupted()) {
-    reason_ = StopReason::kInterrupted;
-    return true;
-  }
-  if (--calls_until_clock_ > 0) return false;
-  calls_until_clock_ = kClockInterval;
-  return CheckClockAndMemory();
-}
-
 bool StopCheck::CheckClockAndMemory() {
   const std::int64_t now = NowNs();
   if (1e-9 * static_cast<double>(now - start_ns_) >= limits_.time_limit_seconds) {

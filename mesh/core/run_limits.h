@@ -54,7 +54,17 @@ class StopCheck {
 
   /// True if the run must stop at this safe point. Once true, stays true
   /// (reason() says why); the first call always reads the clock and memory.
-  bool ShouldStop();
+  /// Inline: the swapping loop asks once per face tried.
+  bool ShouldStop() {
+    if (reason_ != StopReason::kNone) return true;
+    if (limits_.interrupted && limits_.interrupted()) {
+      reason_ = StopReason::kInterrupted;
+      return true;
+    }
+    if (--calls_until_clock_ > 0) return false;
+    calls_until_clock_ = kClockInterval;
+    return CheckClockAndMemory();
+  }
 
   StopReason reason() const { return reason_; }
   bool stopped() const { return reason_ != StopReason::kNone; }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <sstream>
 
 #include "mesh/core/error.h"
@@ -246,6 +247,8 @@ std::vector<char> TetMesh::BoundaryVertexFlags() const {
     for (Index v : t.v) flags[v] = 1;
   // A face between two regions is a constraint even without an input
   // triangle: moving its vertices would trade volume between the regions.
+  // Most meshes have one region (every slot's, live or not, the same).
+  if (std::adjacent_find(region_.begin(), region_.end(), std::not_equal_to<>()) == region_.end()) return flags;
   for (Index t = 0; t < NumTetSlots(); ++t) {
     if (!IsLive(t)) continue;
     for (int f = 0; f < 4; ++f) {

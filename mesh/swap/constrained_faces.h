@@ -22,8 +22,11 @@ class ConstrainedFaces {
   /// removable either, but they are the caller's business (2-2 swaps change
   /// their triangulation without moving them).
   bool IsConstrained(const TetMesh& mesh, Index t, int f) const {
-    return (!one_region_ || !interfaces_.empty()) && IsConstrainedSlow(mesh, t, f);
+    return !None() && IsConstrainedSlow(mesh, t, f);
   }
+
+  /// True if no face is constrained: one region and no interface triangles.
+  bool None() const { return one_region_ && interfaces_.empty(); }
 
   /// Number of interface triangles known.
   Index NumInterfaces() const { return static_cast<Index>(interfaces_.size()); }

@@ -1,5 +1,8 @@
 #include "mesh/swap/face_config.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include "mesh/core/near_coplanar.h"
 #include "mesh/core/predicates.h"
 
@@ -46,18 +49,23 @@ FaceConfig ClassifyFace(const TetMesh& mesh, Index t, int f, double coplanar_tol
   const Eigen::Vector3d* const fan[3] = {&mesh.Point(c.face[0]), &mesh.Point(c.face[1]),
                                          &mesh.Point(c.face[2])};
   int signs[3];
-  FanDeterminants dets;
-  Orient3dFan(pa, pb, fan, signs, &dets);
+  Orient3dFan(pa, pb, fan, signs, &c.fan);
+  const FanDeterminants& dets = c.fan;
   // The signs as classified: an edge folded by at most the tolerance counts
   // as coplanar. Two such edges put all five points near one plane, where
   // no reconnection is sound: that is left to the sign pattern (degenerate).
-  int sign[3];
-  for (int i = 0; i < 3; ++i) {
-    c.signs[i] = sign[i] = signs[i];
-    if (coplanar_tolerance > 0.0 && signs[i] != 0 &&
-        MaybeFolded(dets.det[i], dets.max_difference, coplanar_tolerance) &&
-        WithinFold(*fan[i], *fan[(i + 1) % 3], pa, pb, coplanar_tolerance))
-      sign[i] = 0;
+  // One comparison rules out a fold for nearly every face.
+  int sign[3] = {signs[0], signs[1], signs[2]};
+  c.signs = {signs[0], signs[1], signs[2]};
+  if (coplanar_tolerance > 0.0) {
+    const double bound = MaybeFoldedBound(dets.max_difference, coplanar_tolerance);
+    if (std::min({std::abs(dets.det[0]), std::abs(dets.det[1]), std::abs(dets.det[2])}) <= bound) {
+      const double sine = std::sin(coplanar_tolerance);
+      for (int i = 0; i < 3; ++i)
+        if (signs[i] != 0 && std::abs(dets.det[i]) <= bound &&
+            WithinFoldSine(*fan[i], *fan[(i + 1) % 3], pa, pb, sine))
+          sign[i] = 0;
+    }
   }
   int positive = 0, negative = 0;
   for (int i = 0; i < 3; ++i) {
@@ -72,7 +80,6 @@ FaceConfig ClassifyFace(const TetMesh& mesh, Index t, int f, double coplanar_tol
     for (int i = 0; i < 3; ++i) {
       c.new_tets[i] = {c.a, c.face[i], c.face[(i + 1) % 3], c.b};
       c.new_orientation[i] = c.signs[i];
-      c.new_certain[i] = CertainlyPositive(dets.det[i], dets.permanent[i]);
     }
     c.num_new = 3;
     return c;
@@ -90,8 +97,6 @@ FaceConfig ClassifyFace(const TetMesh& mesh, Index t, int f, double coplanar_tol
   c.new_tets[1] = {c.a, r, p, c.b};
   c.new_orientation[0] = c.signs[(i + 1) % 3];
   c.new_orientation[1] = c.signs[(i + 2) % 3];
-  c.new_certain[0] = CertainlyPositive(dets.det[(i + 1) % 3], dets.permanent[(i + 1) % 3]);
-  c.new_certain[1] = CertainlyPositive(dets.det[(i + 2) % 3], dets.permanent[(i + 2) % 3]);
   c.num_new = 2;
   // The faces of t and u across edge pq are the ones opposite r.
   const int ct = CornerOf(mesh, t, r), cu = CornerOf(mesh, u, r);
@@ -141,10 +146,19 @@ FaceConfig ClassifyFace(const TetMesh& mesh, Index t, int f, double coplanar_tol
   const Eigen::Vector3d& ps = mesh.Point(c.s);
   c.new_orientation[2] = Orient3d(pa, ps, mesh.Point(q), pb);
   c.new_orientation[3] = Orient3d(pa, mesh.Point(p), ps, pb);
-  c.new_certain[2] = CertainlyPositive(pa, ps, mesh.Point(q), pb);
-  c.new_certain[3] = CertainlyPositive(pa, mesh.Point(p), ps, pb);
   c.num_new = 4;
   return c;
+}
+
+bool NewTetCertainlyPositive(const TetMesh& mesh, const FaceConfig& c, int i) {
+  // The tets on the face's edges: new tet i is fan tet i for a 2-3, and the
+  // fan tets after the reflex or coplanar edge otherwise (face_config.h).
+  if (i < 2 || c.kind == FaceConfigKind::kConvex) {
+    const int k = c.kind == FaceConfigKind::kConvex ? i : (c.edge + 1 + i) % 3;
+    return CertainlyPositive(c.fan.det[k], c.fan.permanent[k]);
+  }
+  const Tet& v = c.new_tets[i];
+  return CertainlyPositive(mesh.Point(v[0]), mesh.Point(v[1]), mesh.Point(v[2]), mesh.Point(v[3]));
 }
 
 }  // namespace tetopt

@@ -26,6 +26,7 @@
 
 #include <array>
 
+#include "mesh/core/predicates.h"
 #include "mesh/core/tet_mesh.h"
 
 namespace tetopt {
@@ -66,11 +67,11 @@ struct FaceConfig {
   int num_old = 0;
   std::array<Tet, 4> new_tets;     ///< the tets the swap creates (the first num_new)
   std::array<int, 4> new_orientation{};  ///< exact Orient3d sign of each new tet
-  /// Whether each new tet's double-precision volume (corner 0 as base) is
-  /// certainly positive (CertainlyPositive in mesh/core/near_coplanar.h); known
-  /// from the fan for every new tet but the mirror half of a 4-4.
-  std::array<bool, 4> new_certain{};
   int num_new = 0;
+  /// The rounded determinants of the fan (a, face[i], face[i+1], b) as
+  /// Orient3dFan computed them; NewTetCertainlyPositive reads them, so that
+  /// the many faces classified and never flipped pay nothing for it.
+  FanDeterminants fan;
   /// kBoundaryQuad: boundary face numbers of t's and u's faces across edge i.
   std::array<Index, 2> quad_boundary{kNoIndex, kNoIndex};
   /// True if edge i's s_i is not zero but its fold is within the coplanar
@@ -87,5 +88,11 @@ struct FaceConfig {
 /// mesh; allocates nothing. Regions, interfaces, boundary tags and facets
 /// are not looked at here (see flip.h).
 FaceConfig ClassifyFace(const TetMesh& mesh, Index t, int f, double coplanar_tolerance = 0.0);
+
+/// Whether new tet i of a reconfigurable c has a double-precision volume
+/// (corner 0 as base) that is certainly positive (CertainlyPositive in
+/// mesh/core/near_coplanar.h): from the fan's determinants for the tets on
+/// the face's edges, from the points for the mirror half of a 4-4.
+bool NewTetCertainlyPositive(const TetMesh& mesh, const FaceConfig& c, int i);
 
 }  // namespace tetopt

@@ -14,6 +14,7 @@ namespace {
 // region and never for an interface triangle.
 bool RemovesConstrainedFace(const TetMesh& mesh, const ConstrainedFaces& constraints,
                             const FaceConfig& c) {
+  if (constraints.None()) return false;
   const auto first = c.old_tets.begin(), last = c.old_tets.begin() + c.num_old;
   for (auto it = first; it != last; ++it) {
     for (int k = 0; k < 4; ++k) {
@@ -191,7 +192,7 @@ FlipResult CheckFlip(const TetMesh& mesh, const SwapContext& context, const Face
   if (c.num_old > 2 && RemovesConstrainedFace(mesh, context.constraints(), c)) return FlipResult::kConstrained;
   if (!AllNewTetsPositive(c)) return FlipResult::kWouldInvert;
   for (int i = 0; i < c.num_new; ++i)
-    if (!c.new_certain[i]) return FlipResult::kWouldInvert;
+    if (!NewTetCertainlyPositive(mesh, c, i)) return FlipResult::kWouldInvert;
   if (CreatesLockedSliver(mesh, context, c)) return FlipResult::kLockedSliver;
   if (!context.WithinBudget(FlipVolumeChange(c))) return FlipResult::kVolumeBudget;
   return FlipResult::kApplied;
