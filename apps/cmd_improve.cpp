@@ -190,6 +190,8 @@ Json ScheduleJson(const ImproveArgs& a, const ScheduleSummary& s) {
   j["boundary"] = a.boundary;
   j["boundary_moves"] = s.boundary_moves;
   j["locked_floor_released"] = s.floor_released != 0;
+  j["lookahead_passes"] = s.lookahead_passes;
+  j["lookahead_applied"] = s.lookahead_applied;
   j["seconds"] = s.seconds;
   Json rounds = Json::array();
   for (const ScheduleRound& r : s.rounds) {
@@ -201,6 +203,7 @@ Json ScheduleJson(const ImproveArgs& a, const ScheduleSummary& s) {
     k["reconnect_termination"] = ToString(r.reconnect.termination);
     k["smoothing_calls"] = r.smoothing_calls;
     k["smoothing_moves"] = r.smoothing_moves;
+    k["lookahead_applied"] = r.lookahead_applied;
     k["worst"] = r.worst;
     k["deficit"] = r.deficit;
     rounds.push_back(std::move(k));
@@ -533,6 +536,11 @@ void RegisterImprove(CLI::App& app) {
   cmd->add_option("--schedule-iterations", args->schedule.solver_max_iterations,
                   "Iteration limit of each focused smoothing solve (0: the smoother's own)")
       ->capture_default_str();
+  cmd->add_option("--schedule-lookahead", args->schedule.lookahead_tets,
+                  "Worst tets whose reconnections the schedule tries with smoothing before it decides, "
+                  "when the worst quality stalls (0: none)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   cmd->add_option("--element", args->element, kElementOptionHelp);
   cmd->add_option("--threads", args->threads,
                   "Threads of smoothing and the quality reports (0: one per core); vertices are "
@@ -549,7 +557,8 @@ void RegisterImprove(CLI::App& app) {
       ->capture_default_str();
   cmd->callback([args, cmd] {
     for (const char* flag : {"--quality", "--schedule-threshold", "--schedule-margin", "--schedule-window",
-                             "--schedule-rounds", "--schedule-budget", "--schedule-sweeps", "--schedule-iterations"}) {
+                             "--schedule-rounds", "--schedule-budget", "--schedule-sweeps", "--schedule-iterations",
+                             "--schedule-lookahead"}) {
       if (cmd->count(flag) > 0 && args->schedule_flag.empty()) args->schedule_flag = flag;
     }
     RunImprove(*args);

@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "mesh/core/enum_names.h"
+#include "mesh/improve/lookahead.h"
 #include "mesh/smooth/boundary_slide.h"
 #include "mesh/smooth/vertex_smoother.h"
 
@@ -51,6 +52,7 @@ std::string CheckScheduleOptions(const ScheduleOptions& o) {
   if (o.smoothing_sweeps < 0) return bad("the number of smoothing sweeps", o.smoothing_sweeps, ">= 0");
   if (!(o.smoothing_calls_per_vertex >= 0.0 && std::isfinite(o.smoothing_calls_per_vertex)))
     return bad("the smoothing budget", o.smoothing_calls_per_vertex, "finite and >= 0");
+  if (o.lookahead_tets < 0) return bad("the lookahead tet count", o.lookahead_tets, ">= 0");
   if (o.solver_max_iterations < 0) return bad("the solver iteration limit", o.solver_max_iterations, ">= 0");
   if (!(o.min_worst_gain >= 0.0) || !(o.min_deficit_gain >= 0.0))
     return bad("the convergence gains", std::min(o.min_worst_gain, o.min_deficit_gain), ">= 0");
@@ -98,8 +100,11 @@ ScheduleSummary RunQualitySchedule(TetMesh& mesh, SwapContext& context, const Sc
 
   std::vector<std::pair<double, Index>> candidates;
   std::vector<double> vertex_key(mesh.NumVertices());
-  // Vertices that changed in this round (moved, or of a new tet) and the
-  // active set of the next round's reconnection: those and their neighbours.
+  // Vertices that changed in this round (moved by smoothing, or of a
+  // lookahead's tets) and the active set of the next round's reconnection:
+  // those and their neighbours. The pass's own new tets join its queue at
+  // once, so the next pass need not look at them again (measured on the
+  // boiler: the same meshes, 7 % fewer instructions).
   std::vector<char> changed(mesh.NumVertices(), 0), active;
   double window = options.focus_window;
   const auto release_floor = [&] {
@@ -109,11 +114,28 @@ ScheduleSummary RunQualitySchedule(TetMesh& mesh, SwapContext& context, const Sc
     active.clear();  // every tet may have a plan now
     return true;
   };
+  // The next pass looks near the changes only: the vertices of the tets
+  // with a changed vertex.
+  const auto mark_active = [&] {
+    if (active.empty()) return;  // every tet is queued anyway
+    for (Index t = 0; t < mesh.NumTetSlots(); ++t) {
+      if (!mesh.IsLive(t)) continue;
+      const Tet& tv = mesh.TetVertices(t);
+      if (changed[tv[0]] || changed[tv[1]] || changed[tv[2]] || changed[tv[3]])
+        for (const Index v : tv) active[v] = 1;
+    }
+    std::fill(changed.begin(), changed.end(), 0);
+  };
+  LookaheadOptions lookahead;
+  double lookahead_found_nothing_at = -std::numeric_limits<double>::infinity();
+  lookahead.smooth = smooth;
+  lookahead.max_tets = options.lookahead_tets;
+  lookahead.touched_vertices = &changed;
+  lookahead.stop = options.stop;
   summary.termination = ScheduleTermination::kRoundsDone;
   for (int round = 0; round < options.max_rounds; ++round) {
     ScheduleRound r;
     reconnect.active_vertices = active;
-    reconnect.touched_vertices = options.incremental ? &changed : nullptr;
     r.reconnect = ReconnectPass(mesh, context, reconnect);
     summary.reconnections += r.reconnect.Applied();
     if (r.reconnect.termination == ReconnectTermination::kStopped) {
@@ -181,14 +203,8 @@ ScheduleSummary RunQualitySchedule(TetMesh& mesh, SwapContext& context, const Sc
       summary.smoothing_moves += r.smoothing_moves;
       if (slide) context.Spend(slider.volume_change() - context.volume_change());
       if (options.incremental) {
-        // The next pass looks near the changes only (the topology is still this round's).
         active.assign(mesh.NumVertices(), 0);
-        for (Index t = 0; t < mesh.NumTetSlots(); ++t) {
-          const Tet& tv = mesh.TetVertices(t);
-          if (changed[tv[0]] || changed[tv[1]] || changed[tv[2]] || changed[tv[3]])
-            for (const Index v : tv) active[v] = 1;
-        }
-        std::fill(changed.begin(), changed.end(), 0);
+        mark_active();
       }
     }
     const Standing after = Measure(mesh, quality, threshold);
@@ -202,6 +218,24 @@ ScheduleSummary RunQualitySchedule(TetMesh& mesh, SwapContext& context, const Sc
     if (summary.smoothing_calls >= budget) {
       summary.termination = ScheduleTermination::kBudgetSpent;
       break;
+    }
+    // A stalled worst may need a reconnection that pays only after smoothing.
+    // One that found nothing is not repeated until the worst quality moves.
+    if (worst_stalled && options.lookahead_tets > 0 && standing.worst > lookahead_found_nothing_at) {
+      lookahead.rules = reconnect.rules;
+      const LookaheadSummary l = LookaheadPass(mesh, context, lookahead);
+      ++summary.lookahead_passes;
+      summary.lookahead_applied += l.applied;
+      if (l.applied == 0) lookahead_found_nothing_at = standing.worst;
+      if (l.applied > 0) {
+        if (options.incremental) mark_active();
+        else std::fill(changed.begin(), changed.end(), 0);
+        standing = Measure(mesh, quality, threshold);
+        summary.rounds.back().lookahead_applied = l.applied;
+        summary.rounds.back().worst = standing.worst;
+        summary.rounds.back().deficit = standing.deficit;
+        continue;
+      }
     }
     const bool whole = !(r.reconnect.worst_after + window < threshold + options.threshold_margin);
     if (worst_stalled && !whole) {

@@ -45,8 +45,9 @@ struct ScheduleOptions {
   /// window: the worst tets are stuck, and their neighbours' turn has come.
   double focus_window = 0.1;
   /// After the first round, a reconnection pass queues only tets near what
-  /// changed in the round before (a moved vertex, a new tet, or a vertex
-  /// sharing a tet with one); the end pass queues all again.
+  /// changed since the last pass (a vertex moved by smoothing or a
+  /// lookahead, a lookahead's new tet, or a vertex sharing a tet with one);
+  /// the end pass queues all again.
   bool incremental = true;
   /// Most rounds.
   int max_rounds = 40;
@@ -69,6 +70,10 @@ struct ScheduleOptions {
   /// once more at the end): a tet of four fixed vertices that beats the
   /// worst is then a gain.
   bool release_locked_floor = true;
+  /// When the worst quality stalls, a lookahead pass (mesh/improve/lookahead.h)
+  /// tries the reconnections of this many worst tets that pay only after
+  /// smoothing (0: none).
+  int lookahead_tets = 24;
   /// If set (not owned), polled by both stages.
   StopCheck* stop = nullptr;
 };
@@ -88,7 +93,8 @@ struct ScheduleRound {
   ReconnectSummary reconnect;
   std::int64_t smoothing_calls = 0;  ///< vertex moves tried
   std::int64_t smoothing_moves = 0;  ///< vertex moves accepted
-  double worst = 0.0;    ///< minimum quality after the round (quality units)
+  std::int64_t lookahead_applied = 0;  ///< reconnections of the round's lookahead pass, if it ran
+  double worst = 0.0;    ///< minimum quality after the round and its lookahead (quality units)
   double deficit = 0.0;  ///< sum of (threshold - quality) over tets below the threshold, after
 };
 
@@ -102,6 +108,8 @@ struct ScheduleSummary {
   std::int64_t smoothing_calls = 0;
   std::int64_t boundary_moves = 0;   ///< accepted moves of sliding boundary vertices, all rounds
   int floor_released = 0;            ///< 1 if the locked floor was dropped (release_locked_floor)
+  std::int64_t lookahead_passes = 0;   ///< lookahead passes run (at stalls)
+  std::int64_t lookahead_applied = 0;  ///< reconnections the lookahead applied, with their smoothing
   double seconds = 0.0;
 };
 

@@ -166,14 +166,16 @@ ReconnectResult PlanEdgeRemoval(const TetMesh& mesh, const SwapContext& context,
   const auto& r = ring.vertices;
   // A triangle no better than the ring's worst tet cannot be part of an
   // improving triangulation: its second tet need not be scored.
+  const double prune = rules.require_improvement ? old_min : -std::numeric_limits<double>::infinity();
   const RingTriangulation best = BestRingTriangulation(n, [&](int i, int j, int k) {
     const double q1 = NewTetScore(mesh, context, rules, {ea, r[i], r[j], r[k]}, locked_limit, &locked_rejected);
-    if (!(q1 > old_min)) return q1;
+    if (!(q1 > prune)) return q1;
     return std::min(q1, NewTetScore(mesh, context, rules, {eb, r[i], r[k], r[j]}, locked_limit, &locked_rejected));
   });
   if (best.min_score == kForbidden)
     return locked_rejected ? ReconnectResult::kLockedSliver : ReconnectResult::kWouldInvert;
-  if (!(best.min_score > old_min + rules.relative_margin * std::abs(old_min))) return ReconnectResult::kNoImprovement;
+  if (rules.require_improvement && !(best.min_score > old_min + rules.relative_margin * std::abs(old_min)))
+    return ReconnectResult::kNoImprovement;
 
   plan->kind = ReconnectKind::kEdgeRemoval;
   plan->region = region;

@@ -150,7 +150,7 @@ ReconnectResult PlanMultiFaceRemoval(const TetMesh& mesh, const SwapContext& con
   std::sort(ring.begin(), ring.begin() + ring_size);
   if (std::adjacent_find(ring.begin(), ring.begin() + ring_size) != ring.begin() + ring_size)
     return ReconnectResult::kNotApplicable;
-  if (!(faces[0].value > old_min + rules.relative_margin * std::abs(old_min)))
+  if (rules.require_improvement && !(faces[0].value > old_min + rules.relative_margin * std::abs(old_min)))
     return ReconnectResult::kNoImprovement;
 
   plan->kind = ReconnectKind::kMultiFaceRemoval;

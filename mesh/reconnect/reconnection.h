@@ -58,6 +58,9 @@ struct ReconnectRules {
   double locked_floor = -std::numeric_limits<double>::infinity();
   /// No boundary edge removal: the boundary triangulation stays as it is.
   bool freeze_boundary = false;
+  /// False: a plan is the best valid choice even if it lowers the minimum
+  /// (the lookahead of mesh/improve/lookahead.h smooths before it decides).
+  bool require_improvement = true;
 };
 
 struct Reconnection {

@@ -4,3 +4,4 @@ tetopt_add_test(test_never_worse SOURCES test_never_worse.cpp LIBS tetopt_mesh_i
 tetopt_add_test(test_placement SOURCES test_placement.cpp LIBS tetopt_mesh_improve tetopt_mesh_generate)
 tetopt_add_test(test_properties SOURCES test_properties.cpp LIBS tetopt_mesh_smooth tetopt_mesh_swap tetopt_mesh_generate tetopt_mesh_core)
 tetopt_add_test(test_run_limits SOURCES test_run_limits.cpp LIBS tetopt_mesh_smooth tetopt_mesh_swap tetopt_mesh_generate tetopt_mesh_core)
+tetopt_add_test(test_lookahead SOURCES test_lookahead.cpp LIBS tetopt_mesh_improve tetopt_mesh_generate tetopt_mesh_io tetopt_mesh_core)

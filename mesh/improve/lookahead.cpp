@@ -1,0 +1,173 @@
+#include "mesh/improve/lookahead.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <utility>
+
+#include "mesh/core/error.h"
+#include "mesh/reconnect/edge_removal.h"
+#include "mesh/reconnect/multi_face_removal.h"
+#include "mesh/smooth/vertex_smoother.h"
+
+namespace tetopt {
+namespace {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+struct Move {
+  Index v;
+  Eigen::Vector3d x;
+};
+
+// Scores plans on a copy of their neighbourhood: the tets a plan removes
+// and the whole stars of its free vertices, so that smoothing there sees
+// every tet a move changes.
+class PlanScorer {
+ public:
+  PlanScorer(const TetMesh& mesh, const SwapContext& context, const LookaheadOptions& options)
+      : mesh_(mesh), context_(context), options_(options), local_of_(mesh.NumVertices(), kNoIndex) {}
+
+  // The neighbourhood's minimum quality after smoothing, -infinity if the
+  // copy cannot be built; its minimum before in *before, the free vertices'
+  // new positions in *moves.
+  double Score(const Reconnection& plan, double* before, std::vector<Move>* moves) {
+    const quality::TetQuality& quality = options_.rules.quality;
+    free_.clear();
+    for (int i = 0; i < plan.num_new; ++i)
+      for (const Index v : plan.new_tets[i])
+        if (!context_.IsFixed(v) && std::find(free_.begin(), free_.end(), v) == free_.end()) free_.push_back(v);
+    region_.assign(plan.old_tets.begin(), plan.old_tets.begin() + plan.num_old);
+    for (const Index v : free_) {
+      mesh_.VertexStar(v, star_);
+      region_.insert(region_.end(), star_.begin(), star_.end());
+    }
+    std::sort(region_.begin(), region_.end());
+    region_.erase(std::unique(region_.begin(), region_.end()), region_.end());
+    *before = kInfinity;
+    for (const Index t : region_) *before = std::min(*before, TetQualityOf(mesh_, quality, t));
+
+    // The copy: the kept tets of the neighbourhood and the plan's new ones.
+    MeshData data;
+    const auto local = [&](Index v) {
+      if (local_of_[v] == kNoIndex) {
+        local_of_[v] = static_cast<Index>(data.points.size());
+        data.points.push_back(mesh_.Point(v));
+        globals_.push_back(v);
+      }
+      return local_of_[v];
+    };
+    globals_.clear();
+    const auto add = [&](const Tet& v, int region) {
+      data.tets.push_back({local(v[0]), local(v[1]), local(v[2]), local(v[3])});
+      data.regions.push_back(region);
+    };
+    const auto removed = plan.old_tets.begin(), removed_end = plan.old_tets.begin() + plan.num_old;
+    for (const Index t : region_)
+      if (std::find(removed, removed_end, t) == removed_end) add(mesh_.TetVertices(t), mesh_.Region(t));
+    for (int i = 0; i < plan.num_new; ++i) add(plan.new_tets[i], plan.region);
+    TetMesh copy;
+    try {
+      copy = TetMesh::Build(std::move(data));
+    } catch (const Error&) {
+      Reset();
+      return -kInfinity;  // not a valid neighbourhood; the plan is not taken
+    }
+    SmoothTopology topology{BuildIncidence(copy), std::vector<char>(copy.NumVertices(), 1)};
+    for (const Index v : free_) topology.boundary[local_of_[v]] = 0;
+    const auto smoother = MakeVertexSmoother(options_.smooth, copy, topology);
+    for (int sweep = 0; sweep < options_.sweeps; ++sweep) {
+      bool moved = false;
+      for (const Index v : free_) moved = smoother->Move(local_of_[v]) == MoveResult::kApplied || moved;
+      if (!moved) break;
+    }
+    double after = kInfinity;
+    for (Index t = 0; t < copy.NumTetSlots(); ++t) after = std::min(after, TetQualityOf(copy, quality, t));
+    moves->clear();
+    for (const Index v : free_)
+      if (copy.Point(local_of_[v]) != mesh_.Point(v)) moves->push_back({v, copy.Point(local_of_[v])});
+    Reset();
+    return after;
+  }
+
+ private:
+  void Reset() {
+    for (const Index v : globals_) local_of_[v] = kNoIndex;
+    globals_.clear();
+  }
+
+  const TetMesh& mesh_;
+  const SwapContext& context_;
+  const LookaheadOptions& options_;
+  std::vector<Index> local_of_, globals_, free_, region_, star_;
+};
+
+}  // namespace
+
+LookaheadSummary LookaheadPass(TetMesh& mesh, SwapContext& context, const LookaheadOptions& options) {
+  LookaheadSummary summary;
+  const quality::TetQuality& quality = options.rules.quality;
+  ReconnectRules rules = options.rules;
+  rules.require_improvement = false;
+
+  std::vector<std::pair<double, Index>> worst;
+  double worst_quality = kInfinity;
+  for (Index t = 0; t < mesh.NumTetSlots(); ++t) {
+    if (!mesh.IsLive(t)) continue;
+    const double q = TetQualityOf(mesh, quality, t);
+    worst_quality = std::min(worst_quality, q);
+    worst.emplace_back(q, t);
+  }
+  summary.worst_before = summary.worst_after = worst_quality;
+  std::erase_if(worst, [&](const auto& e) { return !(e.first < worst_quality + options.window); });
+  std::sort(worst.begin(), worst.end());
+  if (static_cast<int>(worst.size()) > options.max_tets) worst.resize(std::max(options.max_tets, 0));
+  std::vector<Tet> tried;
+  for (const auto& [q, t] : worst) tried.push_back(mesh.TetVertices(t));
+
+  PlanScorer scorer(mesh, context, options);
+  std::vector<Move> moves, best_moves;
+  for (std::size_t i = 0; i < worst.size(); ++i) {
+    if (options.stop != nullptr && options.stop->ShouldStop()) break;
+    const Index t = worst[i].second;
+    // An earlier plan may have removed it (and its slot be reused).
+    if (!mesh.IsLive(t) || mesh.TetVertices(t) != tried[i]) continue;
+    ++summary.tets_tried;
+    Reconnection plan, best;
+    double best_gain = 0.0;
+    const auto consider = [&](ReconnectResult result) {
+      if (result != ReconnectResult::kApplied) return;
+      ++summary.plans_scored;
+      double before = 0.0;
+      const double after = scorer.Score(plan, &before, &moves);
+      const double gain = after - before;
+      if (after > before + rules.relative_margin * std::abs(before) && gain > best_gain) {
+        best_gain = gain;
+        best = plan;
+        best_moves = moves;
+      }
+    };
+    const Tet v = mesh.TetVertices(t);
+    for (int a = 0; a < 4; ++a)
+      for (int b = a + 1; b < 4; ++b) consider(PlanEdgeRemoval(mesh, context, rules, t, v[a], v[b], &plan));
+    for (int f = 0; f < 4; ++f)
+      if (!mesh.IsBoundaryFace(t, f)) consider(PlanMultiFaceRemoval(mesh, context, rules, t, f, &plan));
+    if (!(best_gain > 0.0)) continue;
+    std::array<Index, kMaxNewTets> ids;
+    if (ApplyReconnection(mesh, context, best, ids.data()) != ReconnectResult::kApplied) continue;
+    for (const Move& m : best_moves) mesh.SetPoint(m.v, m.x);
+    ++summary.applied;
+    summary.moves += static_cast<std::int64_t>(best_moves.size());
+    if (options.touched_vertices != nullptr) {
+      for (int k = 0; k < best.num_new; ++k)
+        for (const Index x : mesh.TetVertices(ids[k])) (*options.touched_vertices)[x] = 1;
+      for (const Move& m : best_moves) (*options.touched_vertices)[m.v] = 1;
+    }
+  }
+  summary.worst_after = kInfinity;
+  for (Index t = 0; t < mesh.NumTetSlots(); ++t)
+    if (mesh.IsLive(t)) summary.worst_after = std::min(summary.worst_after, TetQualityOf(mesh, quality, t));
+  return summary;
+}
+
+}  // namespace tetopt

@@ -1,0 +1,97 @@
+// The lookahead pass (mesh/improve/lookahead.h) on meshes where the greedy
+// schedule has stopped: every invariant of the reconnections holds, fixed
+// vertices stay bit for bit, every created tet is positive in doubles, and
+// the worst quality never falls; on the generated meshes it finds
+// reconnections that pay only after smoothing.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "mesh/improve/improve.h"
+#include "mesh/improve/lookahead.h"
+#include "mesh/reconnect/reconnection.h"
+#include "mesh_invariants.h"
+#include "placement.h"
+#include "test_corpus.h"
+
+using namespace tetopt;
+
+namespace {
+
+double MinQuality(const TetMesh& mesh, const quality::TetQuality& q) {
+  double m = std::numeric_limits<double>::infinity();
+  for (Index t = 0; t < mesh.NumTetSlots(); ++t)
+    if (mesh.IsLive(t)) m = std::min(m, TetQualityOf(mesh, q, t));
+  return m;
+}
+
+// The aggressive preset without its lookahead: where the greedy operations stop.
+TetMesh Greedy(const TetMesh& input) {
+  TetMesh m = input;
+  ImproveOptions o = AggressiveOptions();
+  o.smooth_options.threads = 1;
+  o.schedule_options.lookahead_tets = 0;
+  ImproveMesh(m, o);
+  return m;
+}
+
+}  // namespace
+
+TEST_CASE("the lookahead keeps every invariant and never lowers the worst quality", "[lookahead]") {
+  std::vector<test::CorpusMesh> corpus = test::BaseCorpus();
+  const TetMesh r1 = corpus[3].mesh;
+  corpus.push_back({"rand1 300 rotated, 9 digits",
+                    test::Placed(r1, test::TiltedRotation(), Eigen::Vector3d::Zero(), 1.0, 9)});
+  corpus.push_back({"rand1 600 seed 1", test::Generated(RandomMeshKind::kRand1, 600, 1)});
+  std::int64_t applied_on_generated = 0;
+  for (const test::CorpusMesh& c : corpus) {
+    INFO(c.name);
+    const TetMesh start = Greedy(c.mesh);
+    TetMesh m = start;
+    SwapContext context(m);
+    LookaheadOptions o;
+    o.max_tets = 48;
+    o.smooth = AggressiveOptions().smooth_options;
+    o.smooth.threads = 1;
+    std::vector<char> touched(m.NumVertices(), 0);
+    o.touched_vertices = &touched;
+    const LookaheadSummary s = LookaheadPass(m, context, o);
+    m.Compact();
+    const double tolerance = std::max(1e-12, context.volume_budget() / start.Volume() + 1e-14);
+    test::CheckMeshInvariants(start, m, tolerance);
+    CHECK(test::CountCreatedNotPositiveInDoubles(start, m) == 0);
+    CHECK(s.worst_before == MinQuality(start, o.rules.quality));
+    CHECK(s.worst_after == MinQuality(m, o.rules.quality));
+    CHECK(s.worst_after >= s.worst_before);
+    CHECK(s.tets_tried > 0);
+    CHECK(s.applied <= s.tets_tried);
+    // Only the vertices of applied plans' tets are flagged, and only those move.
+    const std::int64_t flagged = std::count(touched.begin(), touched.end(), 1);
+    CHECK((s.applied == 0) == (flagged == 0));
+    for (Index v = 0; v < m.NumVertices(); ++v)
+      if (!touched[v]) CHECK(test::BitEqual(m.Point(v), start.Point(v)));
+    if (c.name.rfind("rand", 0) == 0) applied_on_generated += s.applied;
+  }
+  // Where the greedy schedule stopped, some reconnection pays after smoothing.
+  CHECK(applied_on_generated > 0);
+}
+
+TEST_CASE("the schedule's lookahead raises the worst quality past the greedy one's on rand1", "[lookahead]") {
+  const TetMesh input = test::Generated(RandomMeshKind::kRand1, 600, 1);
+  ImproveOptions o = AggressiveOptions();
+  o.smooth_options.threads = 1;
+  TetMesh with = input;
+  const ImproveSummary s = ImproveMesh(with, o);
+  const ScheduleSummary& sch = s.cycles.at(0).schedule;
+  INFO("greedy " << MinQuality(Greedy(input), o.schedule_options.reconnect.rules.quality) << ", with lookahead "
+                 << sch.worst_after);
+  CHECK(sch.lookahead_passes > 0);
+  CHECK(sch.lookahead_applied > 0);
+  std::int64_t by_round = 0;
+  for (const ScheduleRound& r : sch.rounds) by_round += r.lookahead_applied;
+  CHECK(by_round == sch.lookahead_applied);
+  CHECK(sch.worst_after > MinQuality(Greedy(input), o.schedule_options.reconnect.rules.quality));
+}
