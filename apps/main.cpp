@@ -1,6 +1,8 @@
 // tetopt: command-line front end. Thin: parsing and printing only.
+#include <algorithm>
 #include <cstdio>
 #include <exception>
+#include <string>
 
 #include <CLI/CLI.hpp>
 
@@ -18,8 +20,12 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : 2;
+    // --help and --version print through CLI11; an error is one line, like every other error.
+    if (e.get_exit_code() == 0) return app.exit(e);
+    std::string message = e.what();
+    std::replace(message.begin(), message.end(), '\n', ' ');
+    std::fprintf(stderr, "tetopt: error: %s (see tetopt --help)\n", message.c_str());
+    return 2;
   } catch (const tetopt::app::ExitStatus& e) {
     return e.code;
   } catch (const tetopt::Error& e) {

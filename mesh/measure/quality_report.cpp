@@ -75,15 +75,26 @@ double SignedVolume(const std::array<Eigen::Vector3d, 4>& p) {
 // corners. atan2 keeps it accurate near 0 and 180 degrees. It only needs the
 // directions of the face normals, so each face's edges and each normal are
 // scaled on their own: a needle whose edges differ by a factor of 1e300
-// still gets its true angles.
+// still gets its true angles. A face's edges are differences of its own
+// corners (a difference of two edges from p[0] would lose a short edge
+// next to long ones), and its normal is the cross product of its two
+// shorter edges, which meet at the face's largest angle.
 void DihedralAnglesDegrees(const std::array<Eigen::Vector3d, 4>& p, double out[6]) {
+  int shift = 0;  // nonzero only if the differences could overflow
+  double big = 0.0;
+  for (const Eigen::Vector3d& q : p) big = std::max(big, q.cwiseAbs().maxCoeff());
+  if (big > 0x1p1000) std::frexp(big, &shift);
   std::array<Eigen::Vector3d, 4> q;
-  q[0].setZero();
-  ScaledEdges(p, &q[1]);
+  for (int i = 0; i < 4; ++i) q[i] = {Ldexp(p[i][0], -shift), Ldexp(p[i][1], -shift), Ldexp(p[i][2], -shift)};
   Eigen::Vector3d n[4];
   for (int f = 0; f < 4; ++f) {
     const int* c = kFaceCorners[f];
-    n[f] = Pow2Normalized(Pow2Normalized(q[c[1]] - q[c[0]]).cross(Pow2Normalized(q[c[2]] - q[c[0]])));
+    // d[k] and d[k + 1] (mod 3) give the same normal for every k.
+    const Eigen::Vector3d d[3] = {q[c[1]] - q[c[0]], q[c[2]] - q[c[1]], q[c[0]] - q[c[2]]};
+    int longest = 0;
+    for (int k = 1; k < 3; ++k)
+      if (d[k].cwiseAbs().maxCoeff() > d[longest].cwiseAbs().maxCoeff()) longest = k;
+    n[f] = Pow2Normalized(Pow2Normalized(d[(longest + 1) % 3]).cross(Pow2Normalized(d[(longest + 2) % 3])));
   }
   for (int e = 0; e < 6; ++e) {
     const int* o = kEdgeCorners[5 - e];  // the corners not on edge e

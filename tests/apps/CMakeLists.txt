@@ -1,5 +1,5 @@
 # tests for apps/ (see tests/CMakeLists.txt for tetopt_add_test)
-tetopt_add_test(test_cli SOURCES test_cli.cpp LIBS nlohmann_json::nlohmann_json)
+tetopt_add_test(test_cli SOURCES test_cli.cpp LIBS nlohmann_json::nlohmann_json Eigen3::Eigen Boost::boost)
 target_compile_definitions(test_cli PRIVATE TETOPT_EXE="$<TARGET_FILE:tetopt>")
 add_dependencies(test_cli tetopt)
 tetopt_add_test(test_cli_smooth SOURCES test_cli_smooth.cpp LIBS nlohmann_json::nlohmann_json)

@@ -6,6 +6,9 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
+#include <utility>
+#include <vector>
 
 #include <cstdio>
 #include <cstdlib>
@@ -17,6 +20,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_runner.h"
+#include "mesh/exact_dihedral.h"
 
 namespace fs = std::filesystem;
 
@@ -29,6 +33,43 @@ using tetopt_test::Slurp;
 Run Tetopt(const std::string& args) { return tetopt_test::RunTetopt("tetopt_cli", args); }
 
 fs::path Scratch() { return tetopt_test::ScratchDir("tetopt_cli_scratch"); }
+
+/// The smallest and largest dihedral angle (degrees) of a TetGen .node/.ele
+/// pair, read by this test's own parser and measured exactly.
+std::pair<double, double> ExactExtremeAngles(const std::string& node_file) {
+  std::ifstream node(node_file);
+  std::ifstream ele(node_file.substr(0, node_file.size() - 5) + ".ele");
+  REQUIRE(node.good());
+  REQUIRE(ele.good());
+  int vertices = 0, dim = 0, attributes = 0, markers = 0;
+  node >> vertices >> dim >> attributes >> markers;
+  REQUIRE(dim == 3);
+  std::vector<Eigen::Vector3d> points(vertices);
+  for (int i = 0; i < vertices; ++i) {
+    int id = 0;
+    double skip = 0;
+    node >> id >> points[i].x() >> points[i].y() >> points[i].z();
+    for (int k = 0; k < attributes + markers; ++k) node >> skip;
+    REQUIRE(id == i + 1);  // house2 numbers from 1
+  }
+  int tets = 0, corners = 0, regions = 0;
+  ele >> tets >> corners >> regions;
+  REQUIRE(corners == 4);
+  double lowest = 180.0, highest = 0.0;
+  for (int t = 0; t < tets; ++t) {
+    int id = 0, region = 0;
+    std::array<int, 4> v{};
+    ele >> id >> v[0] >> v[1] >> v[2] >> v[3];
+    for (int k = 0; k < regions; ++k) ele >> region;
+    REQUIRE(ele.good());
+    const std::array<Eigen::Vector3d, 4> p = {points[v[0] - 1], points[v[1] - 1], points[v[2] - 1], points[v[3] - 1]};
+    for (const double a : tetopt::test::ExactDihedralDegrees(p)) {
+      lowest = std::min(lowest, a);
+      highest = std::max(highest, a);
+    }
+  }
+  return {lowest, highest};
+}
 
 }  // namespace
 
@@ -68,8 +109,11 @@ TEST_CASE("house2 (negatively oriented) is flipped with one note") {
   CHECK(j["vertices"] == 400);
   CHECK(j["tets"] == 1389);
   CHECK(j["inverted"] == 0);
-  CHECK(j["min_dihedral"].get<double>() == Approx(1.851).margin(1e-3));
-  CHECK(j["max_dihedral"].get<double>() == Approx(177.293).margin(1e-3));
+  // The expected extremes come from the files themselves, read here and
+  // measured with exact rationals (tests/mesh/exact_dihedral.h).
+  const auto [lowest, highest] = ExactExtremeAngles(node);
+  CHECK(j["min_dihedral"].get<double>() == Approx(lowest).epsilon(1e-12));
+  CHECK(j["max_dihedral"].get<double>() == Approx(highest).epsilon(1e-12));
   CHECK_THAT(q.err, Catch::Contains("negatively oriented"));
   CHECK(std::count(q.err.begin(), q.err.end(), '\n') == 1);
 }
@@ -124,12 +168,25 @@ TEST_CASE("every hostile file gives exit 2, one line naming the file, and no out
   CHECK(cases >= 40);
 }
 
-TEST_CASE("bad command lines fail with a non-zero status") {
-  CHECK(Tetopt("").status != 0);
-  CHECK(Tetopt("quality").status != 0);
-  CHECK(Tetopt("generate rand9 -o /tmp/x.mesh").status == 2);
-  CHECK(Tetopt("quality /nonexistent/file.mesh").status == 2);
-  CHECK(Tetopt("quality file.unknownext").status == 2);
+TEST_CASE("bad command lines fail with exit status 2 and one line on stderr") {
+  const fs::path never = Scratch() / "never_written.mesh";
+  for (const std::string& args :
+       {std::string(""), std::string("quality"), std::string("bogus"), std::string("quality --bogus x.mesh"),
+        "improve " + never.string(), "generate rand9 -o " + never.string(), std::string("quality /nonexistent/file.mesh"),
+        std::string("quality file.unknownext")}) {
+    INFO("tetopt " << args);
+    const Run r = Tetopt(args);
+    INFO(r.err);
+    CHECK(r.status == 2);
+    CHECK_THAT(r.err, Catch::StartsWith("tetopt: error: "));
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+    CHECK(r.out.empty());
+    CHECK_FALSE(fs::exists(never));
+  }
+  // --help is not an error.
+  const Run help = Tetopt("--help");
+  CHECK(help.status == 0);
+  CHECK_THAT(help.out, Catch::Contains("improve"));
 }
 
 // The aggressive preset on house2 (many tets locked by the boundary): the

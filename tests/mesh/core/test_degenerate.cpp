@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -26,6 +27,7 @@
 #include "mesh/swap/swap.h"
 #include "mesh/core/tet_mesh.h"
 
+#include "exact_dihedral.h"
 #include "mesh_invariants.h"
 
 namespace fs = std::filesystem;
@@ -304,16 +306,39 @@ TEST_CASE("a needle 1e298 long keeps its true angles and a finite volume", "[deg
   CHECK(r.volume == Approx(std::ldexp(1.0, 990) / 6).epsilon(1e-12));
 }
 
-TEST_CASE("meshes found by fuzzing: the quality report holds no NaN", "[degenerate]") {
+// The original bug gave the needles exactly 0 and 180 degrees; the true
+// angles, measured with exact rationals from the same coordinates, are the
+// answer.
+TEST_CASE("meshes found by fuzzing: the quality report holds no NaN and the true angles", "[degenerate]") {
   for (const char* name : {"vtk_needles_1e298.vtk", "tetgen_needles_1e298.node"}) {
     CAPTURE(name);
     const TetMesh m = ReadMesh(std::string(TETOPT_TEST_DATA) + "/fuzz/" + name);
     const QualityReport r = ComputeQualityReport(m);
     CHECK(NoNaN(r));
-    CHECK(r.min_dihedral >= 0.0);
-    CHECK(r.max_dihedral <= 180.0);
-    CHECK(r.min_dihedral < r.max_dihedral);  // needles, not all angles at one extreme
-    for (double a : MinDihedralPerTet(m)) CHECK(std::isfinite(a));
+    double lowest = 180.0, highest = 0.0;
+    std::vector<double> exact_minimum;
+    for (Index t = 0; t < m.NumTetSlots(); ++t) {
+      if (!m.IsLive(t)) continue;
+      const auto p = m.TetPoints(t);
+      const std::array<double, 6> a = test::ExactDihedralDegrees({p[0], p[1], p[2], p[3]});
+      exact_minimum.push_back(*std::min_element(a.begin(), a.end()));
+      lowest = std::min(lowest, exact_minimum.back());
+      highest = std::max(highest, *std::max_element(a.begin(), a.end()));
+    }
+    INFO("exact extremes " << lowest << " and " << highest << " degrees");
+    // Some true angles are below 1e-38 degrees, which doubles cannot resolve
+    // from face normals: an absolute 1e-9 degrees, far below any bin, and
+    // far above the bug's errors of 45 degrees (needles given 0 and 180).
+    CHECK(r.min_dihedral == Approx(lowest).margin(1e-9));
+    CHECK(r.max_dihedral == Approx(highest).margin(1e-9));
+    const std::vector<double> per_tet = MinDihedralPerTet(m);
+    REQUIRE(per_tet.size() == exact_minimum.size());
+    int wide = 0;
+    for (std::size_t t = 0; t < per_tet.size(); ++t) {
+      CHECK(per_tet[t] == Approx(exact_minimum[t]).margin(1e-9));
+      wide += exact_minimum[t] > 1.0;
+    }
+    CHECK(wide > 0);  // tets of true angles that the bug flattened
   }
 }
 
