@@ -1,6 +1,7 @@
 // The classic minimax problems of classic_problems.h, solved from their
 // published starting points, must reach the published optimum F* within
-// 1e-3 max(1, |F*|), with either source of inactive slopes.
+// kKnownAnswerTolerance max(1, |F*|), with either source of inactive slopes,
+// and in other units within kScaledTolerance.
 #include <algorithm>
 #include <cmath>
 #include <iostream>
@@ -15,6 +16,13 @@
 
 namespace tetopt::minimax {
 namespace {
+
+// Largest |F - F*| / max(1, |F*|) measured: 6.3e-8 from the published
+// starts (Mifflin 1, either slope source; Wong 1 reaches 2.9e-9), and 2.4e-7
+// in scaled units (Mifflin 1 with f and x scaled by 1e3). The tolerances
+// keep a margin of about 3 and 4.
+constexpr double kKnownAnswerTolerance = 2e-7;
+constexpr double kScaledTolerance = 1e-6;
 
 template <typename T>
 double MaxValue(const T& problem, const typename T::Vector& x) {
@@ -40,7 +48,7 @@ TEMPLATE_LIST_TEST_CASE("Classic minimax problems reach the published optimum",
               << ", active = " << summary.active_set_size << ", " << ToString(summary.termination)
               << "\n";
     INFO(TestType::kName << " with " << ToString(slopes) << " slopes");
-    CHECK(error <= 1e-3 * std::max(1.0, std::abs(TestType::kOptimum)));
+    CHECK(error <= kKnownAnswerTolerance * std::max(1.0, std::abs(TestType::kOptimum)));
     // The summary describes the returned point, and the solve only improves.
     CHECK(MaxValue(problem, x) == summary.final_value);
     CHECK(summary.final_value <= summary.initial_value);
@@ -84,7 +92,7 @@ TEMPLATE_LIST_TEST_CASE("Classic problems are solved in any units of f and x",
       const double optimum = s * TestType::kOptimum;
       INFO(TestType::kName << " with f scaled by " << s << " and x by " << 1 / c << ": "
                            << ToString(summary.termination));
-      CHECK(std::abs(summary.final_value - optimum) <= 1e-3 * std::max(1.0, std::abs(optimum)));
+      CHECK(std::abs(summary.final_value - optimum) <= kScaledTolerance * std::max(1.0, std::abs(optimum)));
     }
   }
 }
