@@ -8,8 +8,8 @@ add_dependencies(test_cli_smooth tetopt)
 tetopt_add_test(test_cli_study SOURCES test_cli_study.cpp LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(test_cli_study PRIVATE TETOPT_EXE="$<TARGET_FILE:tetopt>")
 add_dependencies(test_cli_study tetopt)
-# The stand-alone HTML report renders in headless Chromium (skipped, exit 77,
-# where the chromium package is not installed).
+# The stand-alone HTML report renders in headless Chromium. Without the
+# chromium package it fails under CI=true and skips (exit 77) only locally.
 add_test(NAME study:html_renders_in_chromium
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/study_html_chromium.sh $<TARGET_FILE:tetopt>
                  ${CMAKE_CURRENT_BINARY_DIR}/study_html)
@@ -28,3 +28,8 @@ endif()
 tetopt_add_test(test_cli_limits SOURCES test_cli_limits.cpp LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(test_cli_limits PRIVATE TETOPT_EXE="$<TARGET_FILE:tetopt>")
 add_dependencies(test_cli_limits tetopt)
+# A missing chromium fails CI and skips loudly elsewhere; a crashing improve
+# fails the memory check.
+add_test(NAME cli:missing_tools_and_crashes_fail
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/missing_tool_test.sh $<TARGET_FILE:tetopt>
+                 ${CMAKE_CURRENT_BINARY_DIR}/missing_tool)

@@ -15,9 +15,19 @@ limit=${4:-150}
 mkdir -p "$dir"
 
 tets() { awk '/^ *Tetrahedra/ { getline; print $1; exit }' "$1"; }
+# The peak of one improve run; a run that fails (a crash included: time(1)
+# passes the status on) fails the check, since its peak means nothing.
 peak_kb() {
+  rm -f "$dir/out.mesh"
+  local status=0
   /usr/bin/time -f %M -o "$dir/rss.txt" "$tetopt" improve "$1" -o "$dir/out.mesh" \
-    --swap insphere,minmax --smooth opt:maxmin-sine --passes 2 --threads 2 >/dev/null 2>&1
+    --swap insphere,minmax --smooth opt:maxmin-sine --passes 2 --threads 2 >/dev/null 2>"$dir/improve.err" ||
+    status=$?
+  if [ "$status" -ne 0 ] || [ ! -s "$dir/out.mesh" ]; then
+    echo "memory check failed: tetopt improve $1 exited with status $status" >&2
+    tail -n 5 "$dir/improve.err" >&2
+    return 1
+  fi
   tail -n 1 "$dir/rss.txt"
 }
 
@@ -25,8 +35,8 @@ peak_kb() {
 "$tetopt" generate uniform --points "$points" -o "$dir/big.mesh" >/dev/null 2>&1
 small_tets=$(tets "$dir/small.mesh")
 big_tets=$(tets "$dir/big.mesh")
-small_kb=$(peak_kb "$dir/small.mesh")
-big_kb=$(peak_kb "$dir/big.mesh")
+small_kb=$(peak_kb "$dir/small.mesh") || exit 1
+big_kb=$(peak_kb "$dir/big.mesh") || exit 1
 per_tet=$(( (big_kb - small_kb) * 1024 / (big_tets - small_tets) ))
 echo "baseline ${small_kb} KB (${small_tets} tets); ${big_kb} KB for ${big_tets} tets;" \
      "${per_tet} bytes per further tet (limit ${limit}); $(( big_kb * 1024 / big_tets )) bytes per tet overall"

@@ -1,14 +1,19 @@
 #!/usr/bin/env bash
 # Renders a small `tetopt study` report in headless Chromium and checks that
 # the DOM holds the expected tables and pictures and that a screenshot is
-# not blank. Usage: study_html_chromium.sh TETOPT WORKDIR. Exit 77 (skipped)
-# without chromium.
+# not blank. Usage: study_html_chromium.sh TETOPT WORKDIR. Without chromium
+# it fails under CI=true (CI must not go green on a test it did not run);
+# only a local run may skip (exit 77), and it says so on stderr.
 set -euo pipefail
 tetopt=$1
 work=$2
 browser=$(command -v chromium || command -v chromium-browser || true)
 if [ -z "$browser" ]; then
-  echo "chromium not installed (scripts/setup.sh installs it); skipping"
+  if [ "${CI:-}" = true ]; then
+    echo "study_html_chromium: FAILED: chromium is not installed and CI=true (scripts/setup.sh installs it)" >&2
+    exit 1
+  fi
+  echo "study_html_chromium: SKIPPED: chromium is not installed (scripts/setup.sh installs it); CI=true makes this a failure" >&2
   exit 77
 fi
 rm -rf "$work"

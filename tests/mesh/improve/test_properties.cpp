@@ -38,7 +38,27 @@ int EnvInt(const char* name, int fallback) {
   return v ? std::atoi(v) : fallback;
 }
 
-int NumSeeds() { return EnvInt("TETOPT_PROPERTY_SEEDS", 3); }
+// A seed count that is not a positive number would make every test below
+// check nothing, so it fails the test instead.
+int NumSeeds() {
+  const char* v = std::getenv("TETOPT_PROPERTY_SEEDS");
+  if (!v) return 3;
+  char* end = nullptr;
+  const long seeds = std::strtol(v, &end, 10);
+  INFO("TETOPT_PROPERTY_SEEDS=" << v);
+  REQUIRE(end != v);
+  REQUIRE(*end == '\0');
+  REQUIRE(seeds >= 1);
+  REQUIRE(seeds <= 100000);
+  return static_cast<int>(seeds);
+}
+
+// True if some vertex of `after` differs from `before` (same vertex count).
+bool AnyVertexMoved(const TetMesh& before, const TetMesh& after) {
+  for (Index v = 0; v < before.NumVertices(); ++v)
+    if (before.Point(v) != after.Point(v)) return true;
+  return false;
+}
 
 // A generated mesh: the seed picks the kind (rand1, rand2 or uniform) and
 // the size; with `regions`, tets whose centroid has x > 0.5 get region 2,
@@ -117,6 +137,13 @@ void CheckSwaps(bool regions) {
         const SwapSummary summary = SwapFaces(m, o);
         CHECK(summary.termination == SwapTermination::kConverged);
         CheckRun(input, m, freeze);
+        // Every sequence swaps something on these random meshes, and the
+        // swaps show in the tets.
+        REQUIRE(summary.stages.size() == criteria.size());
+        std::int64_t swaps = 0;
+        for (const SwapStageSummary& stage : summary.stages) swaps += stage.TotalSwaps();
+        CHECK(swaps > 0);
+        CHECK(m.ToData().tets != input.ToData().tets);
       }
     }
   }
@@ -133,8 +160,10 @@ void CheckSmoothers(bool regions) {
         o.spec = spec;
         o.order = order;
         o.passes = 2;
-        SmoothMesh(m, o);
+        const SmoothSummary summary = SmoothMesh(m, o);
         CheckRun(input, m, true);
+        CHECK(summary.counters.Accepted() > 0);
+        CHECK(AnyVertexMoved(input, m));
         if (spec.RequiresImprovement())
           CHECK(CriterionMinimum(m, spec.criterion) >= CriterionMinimum(input, spec.criterion));
       }

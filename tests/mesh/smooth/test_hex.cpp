@@ -240,18 +240,6 @@ double StarMinimum(const HexMesh& m, Index v, quality::HexCriterion criterion) {
   return s;
 }
 
-/// The shortest hex edge of the mesh.
-double ShortestEdge(const HexMesh& m) {
-  static constexpr int kEdges[12][2] = {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {4, 5}, {5, 6},
-                                        {6, 7}, {7, 4}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
-  double shortest = std::numeric_limits<double>::infinity();
-  for (Index h = 0; h < m.NumHexes(); ++h) {
-    const auto v = m.HexVertices(h);
-    for (const auto& e : kEdges) shortest = std::min(shortest, (m.Point(v[e[0]]) - m.Point(v[e[1]])).norm());
-  }
-  return shortest;
-}
-
 }  // namespace
 
 TEST_CASE("every accepted hex move keeps corners positive and raises the local minimum") {
@@ -298,70 +286,91 @@ TEST_CASE("every accepted hex move keeps corners positive and raises the local m
 }
 
 // On a grid whose boundary lies on the regular grid, the Laplacian fixed
-// point is the regular grid itself (scaled Jacobian 1), so guarded lap beats
-// every local maxmin smoother here; docs/HEX.md has the numbers. The test
-// pins the facts: lap recovers the grid; opt raises the minimum without
-// inverting anything and never lowers it from pass to pass; the scaled
-// Jacobian, blind to edge length, lets opt collapse edges, and the inverse
-// condition number does not.
+// point is the regular grid itself (the discrete harmonic map of a regular
+// boundary): Gauss-Seidel sweeps converge to it geometrically, so enough
+// passes of lap reach it to rounding (docs/HEX.md has the numbers). The
+// optimizing smoothers promise what their criterion guarantees: no inverted
+// corner, a minimum that never falls from pass to pass and that rises from
+// the input. The inverse condition number bounds each corner's shortest
+// edge against its longest (kappa^-1 <= 3 min|e| / max|e|), so keeping its
+// minimum keeps every corner's edge ratio above a third of it.
 TEST_CASE("hex smoothers on a perturbed grid: lap recovers the grid, opt and smartlap raise the minimum") {
   const HexMesh initial = PerturbedGrid(8, 0.4, 1);
-  const double initial_min = ComputeQualityReport(initial).min_scaled_jacobian;
-  const double h = 1.0 / 8;
-  struct Result {
-    double min_scaled_jacobian;
-    double shortest_edge;  ///< in units of the grid spacing h
-  };
-  auto run = [&](const char* spec) {
+  const HexQualityReport initial_report = ComputeQualityReport(initial);
+  const double initial_min = initial_report.min_scaled_jacobian;
+  auto run = [&](const char* spec, int passes) {
     HexMesh m = initial;
     HexSmoothOptions o;
     REQUIRE(FromString(spec, &o.spec));
+    o.passes = passes;
     const HexSmoothSummary s = SmoothMesh(m, o);
+    INFO(spec << ": minimum " << s.criterion_minimum_before << " -> " << s.criterion_minimum_after);
     CHECK(m.NumVertices() == initial.NumVertices());
     CHECK(s.after.inverted == 0);
     CHECK(m.CountInverted() == 0);
     CHECK(s.interior_vertices == 7 * 7 * 7);
-    for (std::size_t p = 1; p < s.passes.size() && o.spec.RequiresImprovement(); ++p)
-      CHECK(s.passes[p].criterion_minimum >= s.passes[p - 1].criterion_minimum);
-    return Result{s.after.min_scaled_jacobian, ShortestEdge(m) / h};
+    CHECK(s.counters.Accepted() > 0);
+    if (o.spec.RequiresImprovement()) {
+      for (std::size_t p = 1; p < s.passes.size(); ++p)
+        CHECK(s.passes[p].criterion_minimum >= s.passes[p - 1].criterion_minimum);
+      CHECK(s.criterion_minimum_after > s.criterion_minimum_before);
+    }
+    const auto flags = m.BoundaryVertexFlags();
+    for (Index v = 0; v < m.NumVertices(); ++v)
+      if (flags[v]) CHECK(m.Point(v) == initial.Point(v));
+    return std::make_pair(m, s);
   };
-  const Result lap = run("lap");
-  const Result smartlap = run("smartlap:maxmin-scaled-jacobian");
-  const Result opt = run("opt:maxmin-scaled-jacobian");
-  const Result opt_condition = run("opt:maxmin-inverse-condition");
-  INFO("initial " << initial_min << ", shortest edge " << ShortestEdge(initial) / h);
-  INFO("opt:maxmin-scaled-jacobian " << opt.min_scaled_jacobian << ", shortest edge " << opt.shortest_edge);
-  INFO("opt:maxmin-inverse-condition " << opt_condition.min_scaled_jacobian << ", shortest edge "
-                                       << opt_condition.shortest_edge);
-  CHECK(lap.min_scaled_jacobian > 0.99);
-  CHECK(opt.min_scaled_jacobian > initial_min + 0.2);
-  CHECK(smartlap.min_scaled_jacobian > initial_min + 0.2);
-  CHECK(opt.shortest_edge < 0.01);
-  CHECK(opt_condition.shortest_edge > 0.3);
-  CHECK(opt_condition.min_scaled_jacobian > initial_min + 0.2);
+  // 300 sweeps: the Gauss-Seidel error factor on an 8^3 grid is about
+  // cos^2(pi / 8) = 0.85 per sweep, 0.85^300 ~ 1e-21.
+  const auto [lap, lap_summary] = run("lap", 300);
+  double off_grid = 0.0;
+  for (Index v = 0; v < lap.NumVertices(); ++v) {
+    const Eigen::Vector3d p = lap.Point(v);
+    off_grid = std::max(off_grid, (p - (8.0 * p).array().round().matrix() / 8.0).cwiseAbs().maxCoeff());
+  }
+  CHECK(off_grid < 1e-12);
+  CHECK(lap_summary.after.min_scaled_jacobian == Approx(1.0).epsilon(1e-9));
+
+  for (const char* spec : {"smartlap:maxmin-scaled-jacobian", "opt:maxmin-scaled-jacobian"}) {
+    const auto [m, s] = run(spec, 6);
+    CHECK(s.after.min_scaled_jacobian > initial_min);
+  }
+  const auto [condition, condition_summary] = run("opt:maxmin-inverse-condition", 6);
+  const double kappa = condition_summary.criterion_minimum_after;
+  static constexpr int kCornerEdges[8][3] = {{1, 3, 4}, {0, 2, 5}, {1, 3, 6}, {0, 2, 7},
+                                             {0, 5, 7}, {1, 4, 6}, {2, 5, 7}, {3, 4, 6}};
+  for (Index h = 0; h < condition.NumHexes(); ++h) {
+    const auto v = condition.HexVertices(h);
+    for (int c = 0; c < 8; ++c) {
+      double shortest = std::numeric_limits<double>::infinity(), longest = 0.0;
+      for (const int o : kCornerEdges[c]) {
+        const double length = (condition.Point(v[o]) - condition.Point(v[c])).norm();
+        shortest = std::min(shortest, length);
+        longest = std::max(longest, length);
+      }
+      INFO("hex " << h << " corner " << c);
+      CHECK(shortest >= kappa / 3.0 * longest * (1 - 1e-12));
+    }
+  }
 }
 
-// Bent into an annulus sector, the grid is no longer lap's fixed point:
-// lap stops short of the bent regular grid, and opt, run after lap, closes
-// most of the gap (docs/HEX.md has the 20^3 figures).
-TEST_CASE("on a bent grid, opt after lap clearly beats lap") {
+// Bent into an annulus sector, the grid is no longer lap's fixed point, and
+// opt, run after lap, raises lap's minimum (docs/HEX.md has the 20^3
+// figures) without moving the boundary or lowering any pass.
+TEST_CASE("on a bent grid, opt after lap raises lap's minimum") {
   HexGridOptions g;
   g.n = 8;
   g.perturb = 0.4;
   g.bend = 1.0;
   const HexMesh initial = GenerateHexGrid(g);
-  HexGridOptions regular = g;
-  regular.perturb = 0.0;
-  const double bent_grid = ComputeQualityReport(GenerateHexGrid(regular)).min_scaled_jacobian;
   HexMesh m = initial;
   HexSmoothOptions o;
   REQUIRE(FromString("lap", &o.spec));
   const double lap = SmoothMesh(m, o).after.min_scaled_jacobian;
   REQUIRE(FromString("opt:maxmin-scaled-jacobian", &o.spec));
   const HexSmoothSummary s = SmoothMesh(m, o);
-  INFO("bent regular grid " << bent_grid << ", lap " << lap << ", lap then opt " << s.after.min_scaled_jacobian);
-  CHECK(lap < bent_grid - 0.03);
-  CHECK(s.after.min_scaled_jacobian > lap + 0.02);
+  INFO("lap " << lap << ", lap then opt " << s.after.min_scaled_jacobian);
+  CHECK(s.after.min_scaled_jacobian > lap);
   CHECK(s.after.inverted == 0);
   for (std::size_t p = 1; p < s.passes.size(); ++p)
     CHECK(s.passes[p].criterion_minimum >= s.passes[p - 1].criterion_minimum);

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <limits>
 #include <vector>
 
 #include "mesh/core/error.h"
@@ -13,6 +14,7 @@
 #include "mesh/smooth/smooth.h"
 #include "mesh/smooth/vertex_colouring.h"
 #include "mesh/smooth/vertex_smoother.h"
+#include "quality/criterion.h"
 
 using namespace tetopt;
 
@@ -111,13 +113,37 @@ TEST_CASE("the coloured schedule equals a serial run in colour order") {
   CHECK(SameBits(parallel, serial));
 }
 
+// One pass, replayed serially: rank the interior vertices by the worst
+// criterion value of their tets (ties by index), colour that list greedily,
+// and move the vertices colour by colour.
 TEST_CASE("worst first with colouring colours in the ranked order, not in mesh order") {
-  // Worst first and mesh order give different colourings, hence different meshes.
   const TetMesh input = Rand1();
-  TetMesh mesh_order = input, worst_first = input;
-  SmoothMesh(mesh_order, Options("opt:maxmin-sine", SmoothOrder::kMeshOrder, 2));
-  SmoothMesh(worst_first, Options("opt:maxmin-sine", SmoothOrder::kWorstFirst, 2));
-  CHECK_FALSE(SameBits(mesh_order, worst_first));
+  SmoothOptions options = Options("opt:maxmin-sine", SmoothOrder::kWorstFirst, 2);
+  options.passes = 1;
+  TetMesh parallel = input;
+  SmoothMesh(parallel, options);
+
+  TetMesh serial = input;
+  const SmoothTopology topology = SmoothTopology::Build(serial);
+  std::vector<Index> ranked = Interior(serial, topology);
+  std::vector<double> key(serial.NumVertices(), std::numeric_limits<double>::infinity());
+  for (const Index v : ranked) {
+    for (const Index t : topology.incidence.Of(v)) {
+      const auto p = serial.TetPoints(t);
+      key[v] = std::min(key[v], quality::TetCriterionQuality(options.spec.criterion, p[0], p[1], p[2], p[3]));
+    }
+  }
+  std::stable_sort(ranked.begin(), ranked.end(), [&key](Index a, Index b) { return key[a] < key[b]; });
+  REQUIRE(ranked != Interior(serial, topology));  // the ranking does reorder
+  const VertexColouring colouring = ColourVertices(serial, topology.incidence, ranked);
+  const VertexColouring mesh_order = ColourVertices(serial, topology.incidence, Interior(serial, topology));
+  REQUIRE(colouring.order != mesh_order.order);
+  // The first vertex of colour 0 is the worst one.
+  CHECK(colouring.order.front() == ranked.front());
+  const auto smoother = MakeVertexSmoother(options, serial, topology);
+  for (const Index v : colouring.order) smoother->Move(v);
+  CHECK(SameBits(parallel, serial));
+  CHECK_FALSE(SameBits(parallel, input));
 }
 
 TEST_CASE("a negative thread count is an error") {
