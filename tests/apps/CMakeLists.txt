@@ -33,3 +33,6 @@ add_dependencies(test_cli_limits tetopt)
 add_test(NAME cli:missing_tools_and_crashes_fail
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/missing_tool_test.sh $<TARGET_FILE:tetopt>
                  ${CMAKE_CURRENT_BINARY_DIR}/missing_tool)
+tetopt_add_test(test_cli_flags SOURCES test_cli_flags.cpp LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(test_cli_flags PRIVATE TETOPT_EXE="$<TARGET_FILE:tetopt>")
+add_dependencies(test_cli_flags tetopt)
