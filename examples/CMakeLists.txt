@@ -7,3 +7,8 @@ add_executable(custom_reconnect custom_reconnect.cpp)
 target_link_libraries(custom_reconnect PRIVATE tetopt_mesh)
 add_test(NAME example:custom_reconnect_raises_its_measure COMMAND custom_reconnect)
 add_test(NAME example:custom_quality_raises_its_measure COMMAND custom_quality)
+# The three points' smallest enclosing circle is their circumcircle: centre
+# (2, 1), squared radius 5 (each point is at distance^2 5 from it).
+add_test(NAME example:minimax_hello_finds_the_circumcentre COMMAND example_minimax_hello)
+set_tests_properties(example:minimax_hello_finds_the_circumcentre PROPERTIES
+                     PASS_REGULAR_EXPRESSION "center \\(2\\.000000, 1\\.000000\\), radius\\^2 5\\.000000")
