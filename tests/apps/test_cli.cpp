@@ -212,6 +212,15 @@ TEST_CASE("improve --preset aggressive runs the schedule and beats the paper's p
   REQUIRE(j.contains("schedule"));
   CHECK(j["schedule"]["reconnections"].get<long long>() > 0);
   CHECK(j["schedule"]["worst_after"].get<double>() >= j["schedule"]["worst_before"].get<double>());
+  // The lookahead's counts, in total and by round; --schedule-lookahead 0 turns it off.
+  long long by_round = 0;
+  for (const auto& round : j["schedule"]["rounds"]) by_round += round["lookahead_applied"].get<long long>();
+  CHECK(by_round == j["schedule"]["lookahead_applied"].get<long long>());
+  CHECK(j["schedule"]["lookahead_applied"].get<long long>() <= 24 * j["schedule"]["lookahead_passes"].get<long long>());
+  const Run off = Tetopt("improve " + node + " -o " + (dir / "house2_no_lookahead.mesh").string() +
+                         " --preset aggressive --schedule-lookahead 0 --threads 1 --json -");
+  REQUIRE(off.status == 0);
+  CHECK(nlohmann::json::parse(off.out)["schedule"]["lookahead_passes"] == 0);
   CHECK(j["swap"]["sequence"] == nlohmann::json::array({"insphere", "minmax"}));
   CHECK(after["min_dihedral"].get<double>() >= p["after"]["min_dihedral"].get<double>());
   CHECK(after["max_dihedral"].get<double>() <= before["max_dihedral"].get<double>());
@@ -231,10 +240,12 @@ TEST_CASE("bad presets and decision criteria are one-line errors") {
   for (const std::string flags : {"--preset fast", "--preset aggressive --quality best", "--boundary slide",
                                   "--preset aggressive --boundary sliding", "--swap none,minmax",
                                   "--schedule-threshold 0.5", "--preset aggressive --schedule-rounds -1",
-                                  "--preset aggressive --schedule-window 0", "--preset aggressive --schedule-threshold nan"}) {
+                                  "--preset aggressive --schedule-window 0", "--preset aggressive --schedule-threshold nan",
+                                  "--preset aggressive --schedule-lookahead -1", "--schedule-lookahead 4",
+                                  "--coplanar-tolerance 1", "--coplanar-tolerance -1e-9"}) {
     const Run r = Tetopt("improve " + mesh.string() + " -o " + out.string() + " " + flags);
     INFO(flags);
-    CHECK(r.status != 0);
+    CHECK(r.status == 2);
     CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
     CHECK(!fs::exists(out));
   }
