@@ -12,7 +12,9 @@
 #   COMMIT  default HEAD; WORK default /tmp/tetopt-mut
 #   FAULT   names of faults to run (default: all); `--list` lists them
 # Environment: TETOPT_MUT_JOBS (default 2), TETOPT_MUT_CTEST_ARGS (extra
-# ctest arguments, e.g. "-R test_cli" for a subset; default: the whole suite).
+# ctest arguments, e.g. "-R test_cli" for a subset; default: the whole
+# suite), TETOPT_MUT_REUSE=1 (keep WORK's copy and build from an earlier
+# run of the same commit and append to its table).
 # Prints one table row per fault and writes WORK/table.md.
 set -uo pipefail
 
@@ -68,26 +70,31 @@ mkdir -p "$work"
 src=$work/src
 build=$work/build
 log=$work/logs
-rm -rf "$src"
-mkdir -p "$src" "$log"
-git -C "$repo" archive "$commit" | tar -x -C "$src" || { echo "cannot archive $commit" >&2; exit 1; }
-echo "mutation check of $(git -C "$repo" rev-parse --short "$commit") in $src"
-cmake -S "$src" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release >"$log/configure.txt" 2>&1 ||
-  { echo "configure failed: $log/configure.txt" >&2; exit 1; }
-start=$(date +%s)
-flock "$lock" cmake --build "$build" -j"$jobs" >"$log/build.txt" 2>&1 ||
-  { echo "the unmutated tree does not build: $log/build.txt" >&2; exit 1; }
-# The unmutated suite must pass, or no failure below means anything.
-# shellcheck disable=SC2086
-flock "$lock" ctest --test-dir "$build" -j"$jobs" --timeout 300 ${TETOPT_MUT_CTEST_ARGS:-} >"$log/baseline.txt" 2>&1 ||
-  { echo "the unmutated suite fails: $log/baseline.txt" >&2; exit 1; }
-echo "baseline: $(grep -E 'tests passed' "$log/baseline.txt") (build and suite $(( $(date +%s) - start )) s)"
-
 table=$work/table.md
-{
-  echo "| fault | file | result | failing tests (first 3) | seconds |"
-  echo "|---|---|---|---|---:|"
-} >"$table"
+if [ "${TETOPT_MUT_REUSE:-0}" = 1 ] && [ -f "$build/build.ninja" ] && [ -f "$log/baseline.txt" ]; then
+  # A copy and build left by an earlier run (whose suite passed): new rows
+  # are appended to its table.
+  echo "mutation check reusing $src"
+else
+  rm -rf "$src"
+  mkdir -p "$src" "$log"
+  git -C "$repo" archive "$commit" | tar -x -C "$src" || { echo "cannot archive $commit" >&2; exit 1; }
+  echo "mutation check of $(git -C "$repo" rev-parse --short "$commit") in $src"
+  cmake -S "$src" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release >"$log/configure.txt" 2>&1 ||
+    { echo "configure failed: $log/configure.txt" >&2; exit 1; }
+  start=$(date +%s)
+  flock "$lock" cmake --build "$build" -j"$jobs" >"$log/build.txt" 2>&1 ||
+    { echo "the unmutated tree does not build: $log/build.txt" >&2; exit 1; }
+  # The unmutated suite must pass, or no failure below means anything.
+  # shellcheck disable=SC2086
+  flock "$lock" ctest --test-dir "$build" -j"$jobs" --timeout 300 ${TETOPT_MUT_CTEST_ARGS:-} >"$log/baseline.txt" 2>&1 ||
+    { echo "the unmutated suite fails: $log/baseline.txt" >&2; rm -f "$log/baseline.txt"; exit 1; }
+  echo "baseline: $(grep -E 'tests passed' "$log/baseline.txt") (build and suite $(( $(date +%s) - start )) s)"
+  {
+    echo "| fault | file | result | failing tests (first 3) | seconds |"
+    echo "|---|---|---|---|---:|"
+  } >"$table"
+fi
 caught=0 missed=0 broken=0
 for ((k = 0; k < ${#faults[@]}; k += 4)); do
   name=${faults[k]} file=${faults[k + 1]} old=${faults[k + 2]} new=${faults[k + 3]}
