@@ -1,4 +1,6 @@
 #include <cstdio>
+#include <cstdint>
+#include <limits>
 #include <string>
 
 #include "apps/commands.h"
@@ -62,7 +64,8 @@ void RegisterGenerate(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("generate", "Generate the paper's random test meshes, or a perturbed hex grid");
   cmd->add_option("kind", args->kind, "rand1 (uniform points), rand2 (clustered at the centre), uniform (rand1-like, fast at any size), hexgrid (perturbed n^3 hex grid)")->required();
   cmd->add_option("-o,--output", args->output, "Output mesh")->required();
-  cmd->add_option("--points", args->points, "Vertex count including the 8 corners (default 1086 / 5086)");
+  cmd->add_option("--points", args->points, "Vertex count including the 8 corners (default 1086 / 5086)")
+      ->check(CLI::Range(std::int64_t{8}, std::numeric_limits<std::int64_t>::max()));
   cmd->add_option("--seed", args->seed, "Random seed (same seed, same mesh)");
   cmd->add_option("--snap", args->snap, "Snap distance as a fraction of the mean edge length (default 0.2 / 0.15)");
   cmd->add_option("--n", args->n, "hexgrid: hexes per side of the unit cube")->capture_default_str();

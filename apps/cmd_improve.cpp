@@ -497,7 +497,8 @@ void RegisterImprove(CLI::App& app) {
   cmd->add_option("--min-pass-improvement", args->smoothing.min_pass_improvement,
                   "Stop smoothing when a pass raises the criterion's minimum by less than this "
                   "(criterion units, radians for angles; default: never)");
-  cmd->add_option("--sharpness", args->smoothing.sharpness, "Soft-minimum sharpness p of ceres:<criterion>")
+  cmd->add_option("--sharpness", args->smoothing.sharpness, "Soft-minimum sharpness p of ceres:<criterion> (> 0)")
+      ->check(CLI::PositiveNumber)
       ->capture_default_str();
   cmd->add_option("--cycles", args->cycles,
                   "Swap-then-smooth cycles; with more than one, the best mesh of all cycles (by the worst "

@@ -172,7 +172,8 @@ TEST_CASE("bad command lines fail with exit status 2 and one line on stderr") {
   const fs::path never = Scratch() / "never_written.mesh";
   for (const std::string& args :
        {std::string(""), std::string("quality"), std::string("bogus"), std::string("quality --bogus x.mesh"),
-        "improve " + never.string(), "generate rand9 -o " + never.string(), std::string("quality /nonexistent/file.mesh"),
+        "improve " + never.string(), "generate rand9 -o " + never.string(),
+        "generate rand1 --points -5 -o " + never.string(), "generate rand1 --points 3 -o " + never.string(), std::string("quality /nonexistent/file.mesh"),
         std::string("quality file.unknownext")}) {
     INFO("tetopt " << args);
     const Run r = Tetopt(args);
@@ -242,7 +243,8 @@ TEST_CASE("bad presets and decision criteria are one-line errors") {
                                   "--schedule-threshold 0.5", "--preset aggressive --schedule-rounds -1",
                                   "--preset aggressive --schedule-window 0", "--preset aggressive --schedule-threshold nan",
                                   "--preset aggressive --schedule-lookahead -1", "--schedule-lookahead 4",
-                                  "--coplanar-tolerance 1", "--coplanar-tolerance -1e-9"}) {
+                                  "--coplanar-tolerance 1", "--coplanar-tolerance -1e-9",
+                                  "--smooth ceres:maxmin-sine --sharpness 0"}) {
     const Run r = Tetopt("improve " + mesh.string() + " -o " + out.string() + " " + flags);
     INFO(flags);
     CHECK(r.status == 2);
