@@ -1,5 +1,6 @@
 // The lookahead pass (mesh/improve/lookahead.h) on meshes where the greedy
-// schedule has stopped: every invariant of the reconnections holds, fixed
+// schedule has stopped (the corpus, and rotated, translated and scaled
+// copies written with 9 and 17 digits): every invariant of the reconnections holds, fixed
 // vertices stay bit for bit, every created tet is positive in doubles, and
 // the worst quality never falls; on the generated meshes it finds
 // reconnections that pay only after smoothing.
@@ -45,6 +46,10 @@ TEST_CASE("the lookahead keeps every invariant and never lowers the worst qualit
   const TetMesh r1 = corpus[3].mesh;
   corpus.push_back({"rand1 300 rotated, 9 digits",
                     test::Placed(r1, test::TiltedRotation(), Eigen::Vector3d::Zero(), 1.0, 9)});
+  corpus.push_back({"rand1 300 translated, 17 digits",
+                    test::Placed(r1, Eigen::Matrix3d::Identity(), {1000, -2000, 500}, 1.0, 17)});
+  corpus.push_back({"rand1 300 scaled by 1e-3, 9 digits",
+                    test::Placed(r1, Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero(), 1e-3, 9)});
   corpus.push_back({"rand1 600 seed 1", test::Generated(RandomMeshKind::kRand1, 600, 1)});
   std::int64_t applied_on_generated = 0;
   for (const test::CorpusMesh& c : corpus) {
