@@ -7,6 +7,7 @@ project(tetopt VERSION 0.1.0 LANGUAGES CXX)
 #   mesh/     tet mesh, predicates, I/O, algorithms -> minimax, quality
 #             (in layers: mesh/CMakeLists.txt, docs/ARCHITECTURE.md)
 #   apps/     thin command-line front end           -> mesh
+#   python/   the Python package, on apps' commands  -> apps, mesh
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -55,6 +56,10 @@ add_subdirectory(minimax)
 add_subdirectory(quality)
 add_subdirectory(mesh)
 add_subdirectory(apps)
+option(TETOPT_BUILD_PYTHON "Build the Python module (python/) when pybind11 is found" ON)
+if(TETOPT_BUILD_PYTHON AND NOT TETOPT_SANITIZE AND NOT TETOPT_BUILD_FUZZ)
+  add_subdirectory(python)
+endif()
 if(TETOPT_SANITIZE OR TETOPT_BUILD_FUZZ)
   # A sanitized static library needs the sanitizer runtimes in whatever links it.
   get_property(layers GLOBAL PROPERTY TETOPT_MESH_LAYERS)
@@ -63,6 +68,11 @@ if(TETOPT_SANITIZE OR TETOPT_BUILD_FUZZ)
   endforeach()
 endif()
 
+# Before the examples: add_test in a folder processed before enable_testing()
+# registers nothing, and the examples are tests too.
+if(TETOPT_BUILD_TESTS)
+  enable_testing()
+endif()
 if(TETOPT_BUILD_EXAMPLES)
   add_subdirectory(examples)
 endif()
@@ -74,7 +84,6 @@ if(TETOPT_BUILD_FUZZ)
   add_subdirectory(fuzz)
 endif()
 if(TETOPT_BUILD_TESTS)
-  enable_testing()
   find_package(Catch2 2 REQUIRED)
   add_subdirectory(tests)
 endif()

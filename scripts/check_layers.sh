@@ -3,7 +3,7 @@
 # (docs/ARCHITECTURE.md). The layers, lowest first:
 #   minimax -> quality -> mesh/core -> mesh/io, mesh/measure, mesh/generate
 #   -> mesh/swap, mesh/smooth -> mesh/reconnect (on swap) -> mesh/improve
-#   -> mesh/report -> apps
+#   -> mesh/report -> apps -> python
 # io, measure and generate do not include each other; neither do swap and
 # smooth. Prints one line per crossing include (FILE:LINE: ...) and exits
 # 1 if there is any, 0 otherwise.
@@ -23,12 +23,13 @@ allowed() {
     mesh/improve) echo "minimax quality mesh/core mesh/measure mesh/swap mesh/smooth mesh/reconnect" ;;
     mesh/report) echo "minimax quality mesh/core mesh/io mesh/measure mesh/generate mesh/swap mesh/smooth mesh/reconnect mesh/improve" ;;
     apps) echo "minimax quality mesh/core mesh/io mesh/measure mesh/generate mesh/swap mesh/smooth mesh/reconnect mesh/improve mesh/report" ;;
+    python) echo "minimax quality mesh/core mesh/io mesh/measure mesh/generate mesh/swap mesh/smooth mesh/reconnect mesh/improve mesh/report apps" ;;
   esac
 }
 
 bad=0
 cd "$root"
-for dir in minimax quality mesh/core mesh/io mesh/measure mesh/generate mesh/swap mesh/smooth mesh/reconnect mesh/improve mesh/report apps; do
+for dir in minimax quality mesh/core mesh/io mesh/measure mesh/generate mesh/swap mesh/smooth mesh/reconnect mesh/improve mesh/report apps python; do
   [ -d "$dir" ] || continue
   # One awk pass per layer: the include's layer is its first path component,
   # or the first two under mesh/.
@@ -40,7 +41,7 @@ for dir in minimax quality mesh/core mesh/io mesh/measure mesh/generate mesh/swa
         target = substr($0, RSTART + 1, RLENGTH - 2)
         n = split(target, c, "/")
         if (n < 2) next
-        if (c[1] == "minimax" || c[1] == "quality" || c[1] == "apps") layer = c[1]
+        if (c[1] == "minimax" || c[1] == "quality" || c[1] == "apps" || c[1] == "python") layer = c[1]
         else if (c[1] == "mesh") layer = (n > 2 ? "mesh/" c[2] : "mesh/?")
         else next
         if (index(ok, " " layer " ") == 0)

@@ -31,4 +31,20 @@ add_test(NAME layers:includes_follow_the_layers
 # Installs the build and compiles a consumer project against the package.
 add_test(NAME install:find_package_consumer
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/run_install_test.sh
-                 ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${CMAKE_CXX_COMPILER})
+                 ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${CMAKE_CXX_COMPILER}
+                 "$<$<TARGET_EXISTS:_tetopt>:${TETOPT_PYTHON_INSTALL_DIR}>")
+
+# The Python package (python/), through pytest on Debian's python3: one CTest
+# test per file, so that they run in parallel. Skipped where the module is
+# not built (no pybind11, or the sanitizer build).
+if(TARGET _tetopt)
+  file(GLOB TETOPT_PYTEST_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+  foreach(file ${TETOPT_PYTEST_FILES})
+    get_filename_component(name ${file} NAME_WE)
+    add_test(NAME python:${name}
+             COMMAND ${PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${file}
+             WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
+    set_tests_properties(python:${name} PROPERTIES ENVIRONMENT
+      "PYTHONPATH=${PROJECT_BINARY_DIR}/python;TETOPT_CLI=$<TARGET_FILE:tetopt>;PYTHONDONTWRITEBYTECODE=1")
+  endforeach()
+endif()

@@ -1,0 +1,65 @@
+// `tetopt improve` on a hex mesh in memory (apps/improve_command.h):
+// smoothing only, since there is no hex swapping, with the same options,
+// progress lines and JSON report layout as the tet pipeline.
+#include <cstdio>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "apps/improve_command.h"
+#include "apps/smooth_report.h"
+#include "mesh/core/error.h"
+#include "mesh/core/parallel_for.h"
+#include "mesh/measure/hex_quality_report.h"
+#include "mesh/smooth/smooth.h"
+
+namespace tetopt::app {
+
+ImproveOutcome ImproveHexes(HexMesh& mesh, const ImproveArgs& a, StopCheck& stop) {
+  using Json = nlohmann::ordered_json;
+  if (!a.swap.empty()) throw Error(a.input + ": --swap works on tet meshes only; this is a hex mesh");
+  if (a.cycles != 1) throw Error(a.input + ": --cycles works on tet meshes only; this is a hex mesh");
+  if (a.preset != "paper") throw Error(a.input + ": --preset " + a.preset + " works on tet meshes only; this is a hex mesh");
+  if (a.threads < 0) throw Error("--threads must be >= 0");
+  const int threads = a.threads > 0 ? a.threads : DefaultThreadCount();
+  const bool smooth = !a.smoothing.spec.empty();
+  HexSmoothOptions options;
+  if (smooth) {
+    options = ParseSmoothArgs<HexSmoothOptions>(
+        a.smoothing, threads,
+        "lap, smartlap:<criterion>, opt:<criterion>, ceres:<criterion>; hex criteria: "
+        "maxmin-scaled-jacobian, maxmin-inverse-condition");
+    options.stop = &stop;
+  }
+  Json report;
+  report["input"] = a.input;
+  report["output"] = a.output;
+  report["element"] = "hex";
+  const HexQualityReport before = ComputeQualityReport(mesh);
+  report["before"] = Json::parse(QualityReportJson(before));
+  HexQualityReport smoothed = before;
+  if (smooth) {
+    const HexSmoothSummary summary = SmoothMesh(mesh, options, [&a, &options](const HexSmoothPassStats& p) {
+      if (a.progress) std::fprintf(stderr, "%s\n", SmoothPassLine(options.spec, options.passes, p).c_str());
+    });
+    if (a.progress)
+      std::fprintf(stderr, "tetopt: smooth %s: %s after %zu passes, %d interior vertices, %.4f s\n",
+                   ToString(options.spec).c_str(), ToString(summary.termination), summary.passes.size(),
+                   summary.interior_vertices, summary.seconds);
+    smoothed = summary.after;
+    report["smooth"] = SmoothReportJson(options, summary);
+  }
+  const HexQualityReport after = ComputeQualityReport(mesh);
+  report["after"] = Json::parse(QualityReportJson(after));
+  ImproveOutcome outcome;
+  outcome.reason = stop.reason();
+  report["limits"]["termination"] = outcome.reason == StopReason::kNone ? "completed" : ToString(outcome.reason);
+  outcome.report = std::move(report);
+  outcome.keep = outcome.reason != StopReason::kInterrupted || a.on_interrupt == "save";
+  outcome.table = HexQualityTableHeader() + "\n" + QualityTableRow("before", before) + "\n";
+  if (smooth) outcome.table += QualityTableRow("smooth " + ToString(options.spec), smoothed) + "\n";
+  outcome.table += QualityTableRow("after", after) + "\n";
+  return outcome;
+}
+
+}  // namespace tetopt::app
