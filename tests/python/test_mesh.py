@@ -169,3 +169,11 @@ def test_failed_write_leaves_nothing(rand1, tmp_path):
     with pytest.raises(ValueError):
         tetopt.write(m, str(tmp_path / "no" / "such" / "dir.mesh"))
     assert list(tmp_path.iterdir()) == []
+
+
+def test_quality_is_the_clis(cli, rand1, hexgrid):
+    import json
+    from conftest import run_cli
+    for path in (rand1, hexgrid):
+        expected = json.loads(run_cli(cli, "quality", path, "--json").stdout)
+        assert tetopt.quality(tetopt.read(path)) == expected, path
