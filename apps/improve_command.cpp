@@ -175,14 +175,20 @@ Json ScheduleJson(const ImproveArgs& a, const ScheduleSummary& s) {
   return j;
 }
 
+// The report's "smooth" object of one cycle: its one stage, or every stage.
+Json SmoothJson(const std::vector<SmoothOptions>& stages, const ImproveCycle& c) {
+  if (c.smooth_stages.empty()) return SmoothReportJson(stages.front(), c.smooth);
+  return SmoothReportJson(stages, c.smooth_stages);
+}
+
 // --threads, with 0 meaning one per core.
 int ThreadCount(const ImproveArgs& a) { return a.threads > 0 ? a.threads : DefaultThreadCount(); }
 
 // The smoothing options of the command line; throws on a bad flag.
-SmoothOptions ParseSmoothArgs(const ImproveArgs& a) {
+std::vector<SmoothOptions> ParseSmoothArgs(const ImproveArgs& a) {
   // Always the coloured schedule, so that every thread count gives the same mesh.
   if (a.threads < 0) throw Error("--threads must be >= 0");
-  return ParseSmoothArgs<SmoothOptions>(a.smoothing, ThreadCount(a),
+  return ParseSmoothStages<SmoothOptions>(a.smoothing, ThreadCount(a),
                                         "lap, smartlap:<criterion>, opt:<criterion>, ceres:<criterion>");
 }
 
@@ -239,8 +245,10 @@ ImproveOutcome ImproveTets(TetMesh& mesh, const BuildReport& build, const Improv
   const std::vector<SwapCriterion> swap_criteria =
       swap_spec.empty() ? std::vector<SwapCriterion>{} : ParseSwapSpec(swap_spec);
   const bool smooth = !a.smoothing.spec.empty();
-  SmoothOptions smooth_options = smooth ? ParseSmoothArgs(a) : SmoothOptions{};
+  const std::vector<SmoothOptions> smooth_stages = smooth ? ParseSmoothArgs(a) : std::vector<SmoothOptions>{};
+  SmoothOptions smooth_options = smooth ? smooth_stages.front() : SmoothOptions{};
   if (!smooth) smooth_options.threads = ThreadCount(a);
+  const std::string smooth_name = smooth ? StagesName(smooth_stages) : std::string();
   Json report;
   std::vector<QualityRow> rows;
   if (build.flipped_all && a.progress)
@@ -261,6 +269,7 @@ ImproveOutcome ImproveTets(TetMesh& mesh, const BuildReport& build, const Improv
   options.never_worse = !a.allow_worse;
   options.smooth = smooth;
   options.smooth_options = smooth_options;
+  if (smooth) options.more_smooth_stages.assign(smooth_stages.begin() + 1, smooth_stages.end());
   options.cycles = a.cycles;
   options.threads = ThreadCount(a);
   if (aggressive) {
@@ -289,13 +298,13 @@ ImproveOutcome ImproveTets(TetMesh& mesh, const BuildReport& build, const Improv
     rows.push_back({label(std::string("swap ") + ToString(stage.summary.criterion), k), stage.quality});
   };
   callbacks.on_smooth_pass = [&](int, const SmoothPassStats& p) {
-    if (a.progress) std::fprintf(stderr, "%s\n", SmoothPassLine(smooth_options.spec, smooth_options.passes, p).c_str());
+    if (a.progress) std::fprintf(stderr, "%s\n", SmoothPassLine(smooth_stages[p.stage].spec, smooth_stages[p.stage].passes, p).c_str());
   };
   callbacks.on_smooth = [&](int k, const SmoothSummary& summary) {
     if (a.progress) std::fprintf(stderr, "tetopt: smooth %s: %s after %zu passes, %d interior vertices, %.4f s\n",
-                 ToString(smooth_options.spec).c_str(), ToString(summary.termination), summary.passes.size(),
+                 smooth_name.c_str(), ToString(summary.termination), summary.passes.size(),
                  summary.interior_vertices, summary.seconds);
-    rows.push_back({label("smooth " + ToString(smooth_options.spec), k), summary.after});
+    rows.push_back({label("smooth " + smooth_name, k), summary.after});
   };
   callbacks.on_schedule = [&](int k, const ScheduleSummary& s, const QualityReport& quality) {
     rows.push_back({label("schedule", k), quality});
@@ -312,7 +321,7 @@ ImproveOutcome ImproveTets(TetMesh& mesh, const BuildReport& build, const Improv
   if (!cycles) {
     const ImproveCycle& only = improved.cycles.front();
     if (!swap_criteria.empty()) report["swap"] = SwapJson(only.swap_stages, a.freeze_boundary);
-    if (only.smoothed) report["smooth"] = SmoothReportJson(smooth_options, only.smooth);
+    if (only.smoothed) report["smooth"] = SmoothJson(smooth_stages, only);
     if (only.scheduled) report["schedule"] = ScheduleJson(a, only.schedule);
   } else {
     Json list = Json::array();
@@ -320,7 +329,7 @@ ImproveOutcome ImproveTets(TetMesh& mesh, const BuildReport& build, const Improv
       Json j;
       j["cycle"] = c.cycle;
       if (!swap_criteria.empty()) j["swap"] = SwapJson(c.swap_stages, a.freeze_boundary);
-      if (c.smoothed) j["smooth"] = SmoothReportJson(smooth_options, c.smooth);
+      if (c.smoothed) j["smooth"] = SmoothJson(smooth_stages, c);
       if (c.scheduled) j["schedule"] = ScheduleJson(a, c.schedule);
       j["after"] = QualityJson(c.after);
       j["worst_end_angle"] = WorstEndAngle(c.after);
@@ -390,9 +399,16 @@ void AddImproveOptions(CLI::App* cmd, ImproveArgs* args) {
   cmd->add_option("--smooth", args->smoothing.spec,
                   "Smooth after swapping: lap, smartlap:<criterion>, opt:<criterion> or ceres:<criterion>; "
                   "criteria: maxmin-angle, minmax-angle, maxmin-cosine, minmax-cosine, maxmin-sine, maxmin-aspect; "
-                  "hex meshes: maxmin-scaled-jacobian, maxmin-inverse-condition");
-  cmd->add_option("--passes", args->smoothing.passes, "Smoothing passes (each visits every interior vertex once)")
+                  "hex meshes: maxmin-scaled-jacobian, maxmin-inverse-condition; several, comma-separated "
+                  "(lap,opt:maxmin-sine), run as stages in order in one run; hex meshes without --smooth get "
+                  "the default hex pipeline (docs/HEX.md)");
+  cmd->add_option("--passes", args->smoothing.passes,
+                  "Smoothing passes (each visits every interior vertex once): one count, or one per stage (3,6)")
       ->capture_default_str();
+  cmd->add_option("--focus-below", args->smoothing.focus_below,
+                  "A smoothing pass visits only the vertices of cells whose criterion value is below this "
+                  "(criterion units: radians for angles, the scaled Jacobian for hexes): one value, or one per "
+                  "stage (inf,0.5); default inf, every interior vertex");
   cmd->add_option("--order", args->smoothing.order, "Smoothing visit order: mesh or worst-first")->capture_default_str();
   cmd->add_option("--opt-start", args->smoothing.opt_start,
                   "Start of each opt:<criterion> solve: current (the paper) or laplacian (the "

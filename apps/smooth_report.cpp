@@ -68,6 +68,7 @@ Json ReportJson(const Options& options, const Summary& s) {
   j["colours"] = s.colours;
   if (std::isfinite(options.min_pass_improvement))
     j["min_pass_improvement"] = options.min_pass_improvement;
+  if (std::isfinite(options.focus_below)) j["focus_below"] = options.focus_below;
   j["termination"] = ToString(s.termination);
   j["interior_vertices"] = s.interior_vertices;
   j["seconds"] = s.seconds;
@@ -94,7 +95,44 @@ Json ReportJson(const Options& options, const Summary& s) {
   return j;
 }
 
+template <typename Options>
+std::string Names(const std::vector<Options>& stages) {
+  std::string name;
+  for (const Options& o : stages) name += (name.empty() ? "" : ",") + ToString(o.spec);
+  return name;
+}
+
+template <typename Options, typename Summary>
+Json StagesJson(const std::vector<Options>& stages, const std::vector<Summary>& runs) {
+  if (stages.size() == 1 && runs.size() == 1) return ReportJson(stages.front(), runs.front());
+  Json j;
+  j["spec"] = Names(stages);
+  j["termination"] = runs.empty() ? "nothing_to_move" : ToString(runs.back().termination);
+  double seconds = 0.0;
+  for (const Summary& r : runs) seconds += r.seconds;
+  j["seconds"] = seconds;
+  if (!runs.empty()) {
+    j["before"] = Json::parse(QualityReportJson(runs.front().before));
+    j["after"] = Json::parse(QualityReportJson(runs.back().after));
+  }
+  Json list = Json::array();
+  for (std::size_t k = 0; k < runs.size(); ++k) list.push_back(ReportJson(stages[k], runs[k]));
+  j["stages"] = std::move(list);
+  return j;
+}
+
 }  // namespace
+
+nlohmann::ordered_json SmoothReportJson(const std::vector<SmoothOptions>& stages,
+                                        const std::vector<SmoothSummary>& runs) {
+  return StagesJson(stages, runs);
+}
+nlohmann::ordered_json SmoothReportJson(const std::vector<HexSmoothOptions>& stages,
+                                        const std::vector<HexSmoothSummary>& runs) {
+  return StagesJson(stages, runs);
+}
+std::string StagesName(const std::vector<SmoothOptions>& stages) { return Names(stages); }
+std::string StagesName(const std::vector<HexSmoothOptions>& stages) { return Names(stages); }
 
 nlohmann::ordered_json SmoothReportJson(const SmoothOptions& options, const SmoothSummary& s) {
   return ReportJson(options, s);

@@ -161,9 +161,17 @@ ImproveSummary ImproveMesh(TetMesh& mesh, const ImproveOptions& options, const I
       cycle.swap_stages.push_back(std::move(stage));
     }
     if (options.smooth) {
-      cycle.smooth = SmoothMesh(mesh, smooth, [&](const SmoothPassStats& p) {
+      std::vector<SmoothOptions> stages{smooth};
+      for (SmoothOptions more : options.more_smooth_stages) {
+        more.stop = smooth.stop;
+        more.angle_band = smooth.angle_band;
+        stages.push_back(more);
+      }
+      cycle.smooth_stages = SmoothStages(mesh, stages, [&](const SmoothPassStats& p) {
         if (callbacks.on_smooth_pass) callbacks.on_smooth_pass(k, p);
       });
+      cycle.smooth = CombineStages(cycle.smooth_stages);
+      if (cycle.smooth_stages.size() == 1) cycle.smooth_stages.clear();
       cycle.smoothed = true;
       changes += cycle.smooth.counters.Accepted();
       const ImproveStageRef ref{k, "smooth"};

@@ -38,6 +38,10 @@ struct ImproveOptions {
   bool smooth = true;
   /// The smoothing options (their `stop` is ignored).
   SmoothOptions smooth_options;
+  /// Further whole-mesh smoothing stages, run in order after smooth_options
+  /// in each cycle (`--smooth lap,opt:maxmin-sine`); empty: one stage. The
+  /// schedule's focused smoothing uses smooth_options.
+  std::vector<SmoothOptions> more_smooth_stages;
   /// After the swaps and the smoothing of each cycle, run the quality-driven
   /// schedule (edge removal, multi-face removal, focused smoothing; the
   /// aggressive preset).
@@ -89,7 +93,8 @@ struct ImproveCycle {
   int cycle = 1;                            ///< 1 for the first
   std::vector<ImproveSwapStage> swap_stages;  ///< one per criterion, in order
   bool smoothed = false;                    ///< whether `smooth` holds a run
-  SmoothSummary smooth;
+  SmoothSummary smooth;                     ///< every smoothing stage together (CombineStages)
+  std::vector<SmoothSummary> smooth_stages;  ///< each stage's own run, when there are several
   bool scheduled = false;                   ///< whether `schedule` holds a run
   ScheduleSummary schedule;
   QualityReport schedule_quality;           ///< the mesh after the schedule

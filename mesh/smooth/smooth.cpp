@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <limits>
 #include <memory>
 #include <string>
@@ -80,6 +81,29 @@ void RankWorstFirst(const SmoothTopology& topology, const std::vector<double>& c
                    [&key](Index a, Index b) { return key[a] < key[b]; });
 }
 
+/// The vertices of order, in order, whose local minimum is below `below`.
+/// After the first pass (`moved` not null) a vertex is left out if neither
+/// it nor any vertex of its cells moved in the last pass: its patch is as
+/// it was when the smoother last failed to improve it.
+template <typename E>
+void SelectBelow(const typename E::Mesh& mesh, const SmoothTopology& topology, const std::vector<double>& cell_quality,
+                 const std::vector<Index>& order, double below, const std::vector<char>* moved,
+                 std::vector<Index>& out) {
+  out.clear();
+  for (const Index v : order) {
+    const auto cells = topology.incidence.Of(v);
+    if (!std::any_of(cells.begin(), cells.end(), [&](Index t) { return cell_quality[t] < below; })) continue;
+    if (moved != nullptr && !(*moved)[v]) {
+      const bool neighbour_moved = std::any_of(cells.begin(), cells.end(), [&](Index t) {
+        const std::span<const Index> cell = E::CellVertices(mesh, t);
+        return std::any_of(cell.begin(), cell.end(), [&](Index u) { return (*moved)[u] != 0; });
+      });
+      if (!neighbour_moved) continue;
+    }
+    out.push_back(v);
+  }
+}
+
 SmoothCounters Difference(const SmoothCounters& later, const SmoothCounters& earlier) {
   SmoothCounters d;
   for (int k = 0; k < kNumMoveResults; ++k) d.results[k] = later.results[k] - earlier.results[k];
@@ -100,6 +124,7 @@ BasicSmoothSummary<E> SmoothCells(typename E::Mesh& mesh, const BasicSmoothOptio
   if (options.threads < 0)
     throw Error("smoothing: the number of threads must be >= 0, got " +
                 std::to_string(options.threads));
+  if (std::isnan(options.focus_below)) throw Error("smoothing: focus_below is NaN");
   const Clock::time_point start = Clock::now();
   BasicSmoothSummary<E> summary;
   summary.spec = options.spec;
@@ -127,12 +152,19 @@ BasicSmoothSummary<E> SmoothCells(typename E::Mesh& mesh, const BasicSmoothOptio
   BasicSmoothSchedule<E> schedule(options, mesh, topology);
   double previous_minimum = summary.criterion_minimum_before;
   summary.termination = SmoothTermination::kPassesDone;
+  const bool focused = options.focus_below < std::numeric_limits<double>::infinity();
+  std::vector<Index> focus;
   for (int pass = 1; pass <= options.passes; ++pass) {
     // Mesh order is increasing index, which `order` holds until a ranking.
     if (options.order == SmoothOrder::kWorstFirst) RankWorstFirst(topology, cell_quality, order, key);
+    if (focused)
+      SelectBelow<E>(mesh, topology, cell_quality, order, options.focus_below, pass > 1 ? &schedule.moved() : nullptr,
+                     focus);
     const SmoothCounters earlier = schedule.counters();
     const Clock::time_point pass_start = Clock::now();
-    const bool stopped = schedule.Pass(order, options.order == SmoothOrder::kWorstFirst, options.stop);
+    // The focus changes from pass to pass, and so must its colouring.
+    const bool stopped = schedule.Pass(focused ? focus : order, options.order == SmoothOrder::kWorstFirst || focused,
+                                       options.stop);
     BasicSmoothPassStats<E> stats;
     stats.seconds = SecondsSince(pass_start);
     stats.pass = pass;
@@ -166,7 +198,58 @@ BasicSmoothSummary<E> SmoothCells(typename E::Mesh& mesh, const BasicSmoothOptio
   return summary;
 }
 
+template <typename E>
+std::vector<BasicSmoothSummary<E>> RunStages(
+    typename E::Mesh& mesh, const std::vector<BasicSmoothOptions<typename E::Criterion>>& stages,
+    const std::function<void(const BasicSmoothPassStats<E>&)>& on_pass) {
+  std::vector<BasicSmoothSummary<E>> out;
+  for (std::size_t k = 0; k < stages.size(); ++k) {
+    const int stage = static_cast<int>(k);
+    out.push_back(SmoothCells<E>(mesh, stages[k], [&](const BasicSmoothPassStats<E>& p) {
+      if (!on_pass) return;
+      BasicSmoothPassStats<E> numbered = p;
+      numbered.stage = stage;
+      on_pass(numbered);
+    }));
+    for (auto& p : out.back().passes) p.stage = stage;
+    if (out.back().termination == SmoothTermination::kStopped) break;
+  }
+  return out;
+}
+
+template <typename E>
+BasicSmoothSummary<E> Combine(const std::vector<BasicSmoothSummary<E>>& stages) {
+  if (stages.empty()) throw Error("smoothing: no stage to combine");
+  if (stages.size() == 1) return stages.front();
+  BasicSmoothSummary<E> all = stages.back();
+  all.before = stages.front().before;
+  all.criterion_minimum_before = stages.front().criterion_minimum_before;
+  all.fixed_floor = stages.front().fixed_floor;
+  all.passes.clear();
+  all.counters = SmoothCounters{};
+  all.seconds = 0.0;
+  for (const auto& s : stages) {
+    all.passes.insert(all.passes.end(), s.passes.begin(), s.passes.end());
+    all.counters.Add(s.counters);
+    all.seconds += s.seconds;
+  }
+  return all;
+}
+
 }  // namespace
+
+std::vector<SmoothSummary> SmoothStages(TetMesh& mesh, const std::vector<SmoothOptions>& stages,
+                                        const SmoothPassCallback& on_pass) {
+  return RunStages<TetElement>(mesh, stages, on_pass);
+}
+
+std::vector<HexSmoothSummary> SmoothStages(HexMesh& mesh, const std::vector<HexSmoothOptions>& stages,
+                                           const HexSmoothPassCallback& on_pass) {
+  return RunStages<HexElement>(mesh, stages, on_pass);
+}
+
+SmoothSummary CombineStages(const std::vector<SmoothSummary>& stages) { return Combine(stages); }
+HexSmoothSummary CombineStages(const std::vector<HexSmoothSummary>& stages) { return Combine(stages); }
 
 SmoothSummary SmoothMesh(TetMesh& mesh, const SmoothOptions& options, const SmoothPassCallback& on_pass) {
   return SmoothCells<TetElement>(mesh, options, on_pass);

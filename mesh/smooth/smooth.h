@@ -39,7 +39,8 @@ bool FromString(std::string_view name, SmoothTermination* termination);
 /// Statistics of one pass over a mesh of element type E.
 template <typename E>
 struct BasicSmoothPassStats {
-  int pass = 0;                 ///< 1 for the first pass
+  int pass = 0;                 ///< 1 for the first pass of its stage
+  int stage = 0;                ///< its stage's index in SmoothStages (0 for SmoothMesh)
   /// Vertices visited: the interior vertices, fewer in a stopped pass.
   std::int64_t calls = 0;
   std::int64_t accepted = 0;    ///< moves applied
@@ -88,5 +89,20 @@ SmoothSummary SmoothMesh(TetMesh& mesh, const SmoothOptions& options,
 /// The same for a hex mesh (lap, or smartlap / opt / ceres with a hex criterion).
 HexSmoothSummary SmoothMesh(HexMesh& mesh, const HexSmoothOptions& options,
                             const HexSmoothPassCallback& on_pass = {});
+
+/// Runs smoothing stages in order in one run (e.g. lap, then opt on the
+/// vertices of the bad cells: `--smooth lap,opt:... --focus-below inf,0.5`).
+/// Returns their summaries, one per stage run; a stopped stage is the last.
+/// The passes of every stage go to on_pass.
+std::vector<SmoothSummary> SmoothStages(TetMesh& mesh, const std::vector<SmoothOptions>& stages,
+                                        const SmoothPassCallback& on_pass = {});
+std::vector<HexSmoothSummary> SmoothStages(HexMesh& mesh, const std::vector<HexSmoothOptions>& stages,
+                                           const HexSmoothPassCallback& on_pass = {});
+
+/// The stages of one run as one summary: the first's `before`, the last's
+/// `after`, spec and termination, all passes in order, counts and times
+/// summed. A single stage is returned as it is.
+SmoothSummary CombineStages(const std::vector<SmoothSummary>& stages);
+HexSmoothSummary CombineStages(const std::vector<HexSmoothSummary>& stages);
 
 }  // namespace tetopt

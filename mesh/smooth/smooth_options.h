@@ -83,6 +83,12 @@ struct BasicSmoothOptions {
   double min_pass_improvement = -std::numeric_limits<double>::infinity();
   /// Visiting order of the interior vertices within a pass.
   SmoothOrder order = SmoothOrder::kMeshOrder;
+  /// A pass visits only the interior vertices whose local minimum (the
+  /// smallest criterion value of their cells, taken before the pass) is
+  /// below this, in criterion units (radians for the angle criteria, the
+  /// scaled Jacobian for hexes). +infinity: every interior vertex. Lets an
+  /// expensive smoother work on the bad cells only, after a cheap one.
+  double focus_below = std::numeric_limits<double>::infinity();
   /// 0: serial schedule in `order`; N >= 1: coloured schedule on N threads, same result for every N (mesh/smooth/smooth_schedule.h).
   int threads = 0;
   /// Flatness margin of every move: a candidate must leave each incident

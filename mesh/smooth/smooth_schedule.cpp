@@ -15,7 +15,7 @@ constexpr std::int64_t kChunk = 16;
 template <typename E>
 BasicSmoothSchedule<E>::BasicSmoothSchedule(const typename BasicVertexSmoother<E>::Options& options,
                                             typename E::Mesh& mesh, const SmoothTopology& topology)
-    : mesh_(mesh), topology_(topology), threads_(options.threads) {
+    : mesh_(mesh), topology_(topology), threads_(options.threads), moved_(topology.boundary.size(), 0) {
   const int smoothers = std::max(1, threads_);
   for (int k = 0; k < smoothers; ++k) smoothers_.push_back(MakeVertexSmoother(options, mesh, topology));
 }
@@ -25,7 +25,7 @@ bool BasicSmoothSchedule<E>::Pass(const std::vector<Index>& order, bool recolour
   if (threads_ == 0) {
     for (const Index v : order) {
       if (stop != nullptr && stop->ShouldStop()) return true;
-      smoothers_.front()->Move(v);
+      moved_[v] = smoothers_.front()->Move(v) == MoveResult::kApplied;
     }
     return false;
   }
@@ -37,7 +37,8 @@ bool BasicSmoothSchedule<E>::Pass(const std::vector<Index>& order, bool recolour
     ParallelFor(static_cast<std::int64_t>(colour.size()), threads_, kChunk,
                 [&](std::int64_t begin, std::int64_t end, int thread) {
                   BasicVertexSmoother<E>& smoother = *smoothers_[thread];
-                  for (std::int64_t k = begin; k < end; ++k) smoother.Move(colour[k]);
+                  for (std::int64_t k = begin; k < end; ++k)
+                    moved_[colour[k]] = smoother.Move(colour[k]) == MoveResult::kApplied;
                 });
   }
   return false;

@@ -35,6 +35,11 @@ class BasicSmoothSchedule {
   /// each colour (StopCheck is not thread-safe).
   bool Pass(const std::vector<Index>& order, bool recolour, StopCheck* stop);
 
+  /// 1 for each vertex whose last Move in a pass was applied, else 0
+  /// (sized to the mesh's vertices; distinct vertices are distinct bytes,
+  /// so the threads of a colour write it without a race).
+  const std::vector<char>& moved() const { return moved_; }
+
   /// The counts of all smoothers, summed.
   SmoothCounters counters() const;
   /// Colours of the last coloured pass (0 for the serial schedule).
@@ -46,6 +51,7 @@ class BasicSmoothSchedule {
   int threads_;  ///< 0: serial schedule
   std::vector<std::unique_ptr<BasicVertexSmoother<E>>> smoothers_;
   VertexColouring colouring_;
+  std::vector<char> moved_;
 };
 
 extern template class BasicSmoothSchedule<TetElement>;

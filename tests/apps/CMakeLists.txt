@@ -36,3 +36,6 @@ add_test(NAME cli:missing_tools_and_crashes_fail
 tetopt_add_test(test_cli_flags SOURCES test_cli_flags.cpp LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(test_cli_flags PRIVATE TETOPT_EXE="$<TARGET_FILE:tetopt>")
 add_dependencies(test_cli_flags tetopt)
+tetopt_add_test(test_cli_stages SOURCES test_cli_stages.cpp LIBS nlohmann_json::nlohmann_json tetopt_mesh_io tetopt_mesh_core)
+target_compile_definitions(test_cli_stages PRIVATE TETOPT_EXE="$<TARGET_FILE:tetopt>")
+add_dependencies(test_cli_stages tetopt)

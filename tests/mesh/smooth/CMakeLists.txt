@@ -4,3 +4,4 @@ tetopt_add_test(test_parallel_smooth SOURCES test_parallel_smooth.cpp LIBS tetop
 tetopt_add_test(test_smooth SOURCES test_smooth.cpp LIBS tetopt_mesh_smooth tetopt_mesh_generate tetopt_mesh_measure tetopt_mesh_core)
 tetopt_add_test(test_smooth_alloc SOURCES test_smooth_alloc.cpp LIBS tetopt_mesh_smooth tetopt_mesh_generate)
 tetopt_add_test(test_boundary_slide SOURCES test_boundary_slide.cpp LIBS tetopt_mesh_smooth tetopt_mesh_generate tetopt_mesh_core)
+tetopt_add_test(test_smooth_stages SOURCES test_smooth_stages.cpp LIBS tetopt_mesh_smooth tetopt_mesh_generate tetopt_mesh_measure tetopt_mesh_core)

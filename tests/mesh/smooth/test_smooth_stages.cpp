@@ -1,0 +1,119 @@
+// Smoothing stages in one run (SmoothStages, CombineStages), the focused
+// pass (BasicSmoothOptions::focus_below) and the default hex pipeline.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <limits>
+#include <vector>
+
+#include "mesh/core/error.h"
+#include "mesh/core/hex_mesh.h"
+#include "mesh/generate/hex_grid.h"
+#include "mesh/generate/random_mesh.h"
+#include "mesh/measure/hex_quality_report.h"
+#include "mesh/smooth/default_hex_smoothing.h"
+#include "mesh/smooth/smooth.h"
+#include "quality/hex_criterion.h"
+
+using namespace tetopt;
+
+namespace {
+
+HexMesh Grid(double perturb, double bend = 0.0) {
+  HexGridOptions o;
+  o.n = 6;
+  o.perturb = perturb;
+  o.bend = bend;
+  o.seed = 5;
+  return GenerateHexGrid(o);
+}
+
+HexSmoothOptions Stage(SmoothMethod method, int passes, double focus = std::numeric_limits<double>::infinity()) {
+  HexSmoothOptions o;
+  o.spec = {method, quality::HexCriterion::kMaxMinScaledJacobian};
+  o.passes = passes;
+  o.focus_below = focus;
+  o.threads = 1;
+  return o;
+}
+
+// Interior vertices with a hex whose scaled Jacobian is below t.
+std::int64_t VerticesBelow(const HexMesh& mesh, double t) {
+  const std::vector<char> boundary = mesh.BoundaryVertexFlags();
+  std::vector<char> hit(mesh.NumVertices(), 0);
+  for (Index h = 0; h < mesh.NumHexes(); ++h) {
+    if (!(HexMinScaledJacobian(mesh, h) < t)) continue;
+    for (const Index v : mesh.HexVertices(h)) hit[v] = 1;
+  }
+  std::int64_t n = 0;
+  for (Index v = 0; v < mesh.NumVertices(); ++v) n += hit[v] && !boundary[v];
+  return n;
+}
+
+}  // namespace
+
+TEST_CASE("a focused pass visits exactly the interior vertices of the cells below the focus") {
+  HexMesh mesh = Grid(0.4);
+  const double t = 0.5;
+  const std::int64_t expected = VerticesBelow(mesh, t);
+  REQUIRE(expected > 0);
+  REQUIRE(expected < 125);  // not every interior vertex: the focus must leave some out
+  const HexSmoothSummary s = SmoothMesh(mesh, Stage(SmoothMethod::kOptimize, 1, t));
+  REQUIRE(s.passes.size() == 1);
+  CHECK(s.passes[0].calls == expected);
+  CHECK(s.after.min_scaled_jacobian >= s.before.min_scaled_jacobian);
+}
+
+TEST_CASE("a focus below every cell moves nothing") {
+  HexMesh mesh = Grid(0.4);
+  const std::vector<Eigen::Vector3d> before = mesh.Points();
+  const double floor = ComputeQualityReport(mesh).min_scaled_jacobian;
+  const HexSmoothSummary s = SmoothMesh(mesh, Stage(SmoothMethod::kLaplacian, 3, floor));
+  CHECK(s.termination == SmoothTermination::kConverged);
+  CHECK(s.passes.size() == 1);
+  CHECK(s.passes[0].calls == 0);
+  CHECK(mesh.Points() == before);
+  CHECK_THROWS_AS(SmoothMesh(mesh, Stage(SmoothMethod::kLaplacian, 1, std::nan(""))), Error);
+}
+
+TEST_CASE("stages run in order, as separate runs would, and combine into one summary") {
+  const std::vector<HexSmoothOptions> stages = {Stage(SmoothMethod::kLaplacian, 2),
+                                                Stage(SmoothMethod::kOptimize, 2, 0.6),
+                                                Stage(SmoothMethod::kSmartLaplacian, 1)};
+  HexMesh staged = Grid(0.4, 1.0);
+  const std::vector<HexSmoothSummary> runs = SmoothStages(staged, stages);
+  HexMesh manual = Grid(0.4, 1.0);
+  for (const HexSmoothOptions& o : stages) SmoothMesh(manual, o);
+  CHECK(staged.Points() == manual.Points());  // bit for bit
+  REQUIRE(runs.size() == 3);
+  for (int k = 0; k < 3; ++k)
+    for (const HexSmoothPassStats& p : runs[k].passes) CHECK(p.stage == k);
+  const HexSmoothSummary all = CombineStages(runs);
+  CHECK(all.passes.size() == runs[0].passes.size() + runs[1].passes.size() + runs[2].passes.size());
+  CHECK(all.before.min_scaled_jacobian == runs[0].before.min_scaled_jacobian);
+  CHECK(all.after.min_scaled_jacobian == runs[2].after.min_scaled_jacobian);
+  CHECK(all.counters.Calls() == runs[0].counters.Calls() + runs[1].counters.Calls() + runs[2].counters.Calls());
+  CHECK(all.spec.method == SmoothMethod::kSmartLaplacian);
+  CHECK_THROWS_AS(CombineStages(std::vector<HexSmoothSummary>{}), Error);
+}
+
+TEST_CASE("the default hex pipeline raises the worst corner and keeps the boundary") {
+  for (const double bend : {0.0, 1.0}) {
+    HexMesh mesh = Grid(0.4, bend);
+    const HexMesh input = mesh;
+    const std::vector<char> boundary = mesh.BoundaryVertexFlags();
+    const std::vector<HexSmoothSummary> runs = SmoothStages(mesh, DefaultHexSmoothing(1));
+    REQUIRE(runs.size() == 3);
+    CHECK(runs[1].spec.method == SmoothMethod::kOptimize);
+    const HexQualityReport after = ComputeQualityReport(mesh);
+    CHECK(after.inverted == 0);
+    CHECK(after.min_scaled_jacobian > 2 * ComputeQualityReport(input).min_scaled_jacobian);
+    for (Index v = 0; v < mesh.NumVertices(); ++v)
+      if (boundary[v]) CHECK(mesh.Point(v) == input.Point(v));
+    // Opt alone, six passes from the perturbed grid, ends far lower (the
+    // Laplacian stage does most of the work here; docs/HEX.md).
+    HexMesh opt = input;
+    SmoothMesh(opt, Stage(SmoothMethod::kOptimize, 6));
+    CHECK(after.min_scaled_jacobian > ComputeQualityReport(opt).min_scaled_jacobian);
+  }
+}
