@@ -13,3 +13,6 @@ add_executable(bench_smooth bench_smooth.cpp)
 target_link_libraries(bench_smooth PRIVATE tetopt_mesh)
 add_executable(bench_minimax bench_minimax.cpp)
 target_link_libraries(bench_minimax PRIVATE tetopt_minimax_ceres benchmark::benchmark)
+# The first-order / quasi-Newton / soft-min comparison table of docs/MINIMAX.md.
+add_executable(bench_minimax_compare bench_minimax_compare.cpp)
+target_link_libraries(bench_minimax_compare PRIVATE tetopt_minimax_ceres)

@@ -43,8 +43,42 @@ inline bool FromString(std::string_view name, SlopeSource* s) {
   return false;
 }
 
+/// The algorithm Solver<P> runs.
+enum class Method {
+  /// The paper's first-order method: the direction is the min-norm point of
+  /// the hull of the active gradients, the step comes from linear models.
+  kFirstOrder,
+  /// Sequential quadratic programming with a damped BFGS approximation of the
+  /// Hessian of the Lagrangian (minimax/quasi_newton.h): superlinear on
+  /// curved kinks, at the price of all m gradients per iteration.
+  kQuasiNewton,
+};
+
+/// Stable lower-case name, e.g. "quasi_newton".
+inline const char* ToString(Method m) {
+  switch (m) {
+    case Method::kFirstOrder: return "first_order";
+    case Method::kQuasiNewton: return "quasi_newton";
+  }
+  return "unknown";
+}
+
+/// Parses a name written by ToString. Returns false (and leaves *m alone)
+/// for any other string.
+inline bool FromString(std::string_view name, Method* m) {
+  for (Method candidate : {Method::kFirstOrder, Method::kQuasiNewton}) {
+    if (name == ToString(candidate)) {
+      *m = candidate;
+      return true;
+    }
+  }
+  return false;
+}
+
 /// Options of Solver<P>. Every field has a working default.
 struct Options {
+  /// The algorithm; the first-order method is the paper's and the default.
+  Method method = Method::kFirstOrder;
   /// f_i is active when f_i <= phi + active_tolerance * max(1, |phi|).
   double active_tolerance = 1e-8;
   /// Maximum number of accepted steps; reaching it gives kMaxIterations.
@@ -69,8 +103,26 @@ struct Options {
   double unbounded_step = 1.0;
   /// Stopping tolerance of the min-norm QP, relative to |d|^2.
   double hull_tolerance = 1e-12;
-  /// Source of the inactive slopes for the step prediction.
+  /// Source of the inactive slopes for the step prediction (first order only).
   SlopeSource slopes = SlopeSource::kAnalytic;
+
+  // Quasi-Newton mode only (Method::kQuasiNewton). max_iterations,
+  // improvement_tolerance, kkt_tolerance and min_step apply to it as well.
+
+  /// Armijo fraction: a step alpha d is accepted when F falls by at least
+  /// this times alpha times the decrease the linear model predicts.
+  double armijo = 1e-4;
+  /// Stop (kKuhnTucker) when the QP predicts a decrease of the max function
+  /// below this times max(1, |phi|), and also when
+  /// |sum l_i g_i| <= kkt_tolerance max |g_i| with the complementarity
+  /// sum l_i (f_i - phi) below this times max(1, |phi|).
+  double predicted_tolerance = 1e-14;
+  /// Try a second-order correction (the QP again with the values of the
+  /// rejected full step) before backtracking: Maratos effect.
+  bool second_order_correction = true;
+  /// Powell's damping threshold: y is blended with B s until
+  /// s.y >= damping s.B s, which keeps B positive definite.
+  double damping = 0.2;
 };
 
 }  // namespace tetopt::minimax

@@ -22,6 +22,8 @@
 //     reached.
 // All values are computed at every trial point; gradients only of the active
 // set (plus, with SlopeSource::kAnalytic, of the inactive set for step 4).
+// Options::method = Method::kQuasiNewton runs the SQP mode of
+// minimax/quasi_newton.h instead.
 #pragma once
 
 #include <algorithm>
@@ -35,6 +37,7 @@
 #include "minimax/min_norm_hull.h"
 #include "minimax/options.h"
 #include "minimax/problem.h"
+#include "minimax/quasi_newton.h"
 #include "minimax/summary.h"
 #include "minimax/termination.h"
 
@@ -56,6 +59,7 @@ class Solver {
   /// Maximizes min_i f_i starting from x, which is overwritten by the best
   /// point found (unchanged when no step is accepted).
   Summary Solve(const P& problem, Vector& x) {
+    if (options_.method == Method::kQuasiNewton) return quasi_newton_.Solve(problem, x, options_);
     Summary summary;
     const int m = problem.NumFunctions();
     if constexpr (HasFeasibility<P>) {
@@ -296,6 +300,7 @@ class Solver {
   Vector trial_x_ = Vector::Zero();
   Vector half_x_ = Vector::Zero();
   MinNormHull<P::kDim> hull_;
+  QuasiNewton<P> quasi_newton_;  ///< The Method::kQuasiNewton workspace.
 };
 
 /// One-shot convenience: Solver<P>(options).Solve(problem, x).
