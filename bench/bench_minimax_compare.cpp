@@ -18,6 +18,7 @@
 #include "minimax/minimize_max.h"
 #include "minimax/solver.h"
 #include "tests/minimax/classic_problems.h"
+#include "tests/minimax/luksan_vlcek.h"
 
 namespace tetopt::minimax {
 namespace {
@@ -83,6 +84,8 @@ int main() {
       "termination (first order / quasi-Newton) |\n");
   std::printf("|---|---:|---:|---|---|---|---|\n");
   std::apply([](auto... problems) { (Compare<decltype(problems)>(), ...); }, test::AllProblems{});
+  std::apply([](auto... problems) { (Compare<decltype(problems)>(), ...); },
+             test::LuksanVlcekProblems{});
   std::printf("\n| | first order | quasi-Newton | Ceres soft-min |\n|---|---:|---:|---:|\n");
   std::printf("| median Values calls | %g | %g | %g |\n", Median(g_values[0]), Median(g_values[1]),
               Median(g_values[2]));

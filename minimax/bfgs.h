@@ -53,14 +53,19 @@ class DampedBfgs {
     return true;
   }
 
-  /// Cholesky factor L of B = L L^T. Returns false (and resets B to the
-  /// identity times its mean diagonal) if B lost definiteness to rounding.
-  bool Factor() {
-    llt_.compute(b_);
+  /// Cholesky factor L of B + shift I = L L^T (shift >= 0, units of B).
+  /// Returns false (and resets B to the identity times its mean diagonal)
+  /// if B lost definiteness to rounding.
+  bool Factor(double shift = 0.0) {
+    shifted_ = b_;
+    shifted_.diagonal().array() += shift;
+    llt_.compute(shifted_);
     if (llt_.info() == Eigen::Success) return true;
     const double mean = b_.diagonal().cwiseAbs().mean();
     b_ = Matrix::Identity() * (std::isfinite(mean) && mean > 0.0 ? mean : 1.0);
-    llt_.compute(b_);
+    shifted_ = b_;
+    shifted_.diagonal().array() += shift;
+    llt_.compute(shifted_);
     return false;
   }
 
@@ -80,6 +85,7 @@ class DampedBfgs {
 
  private:
   Matrix b_ = Matrix::Identity();
+  Matrix shifted_ = Matrix::Identity();
   Vector bs_ = Vector::Zero();
   Eigen::LLT<Matrix> llt_{N};
   bool scaled_ = false;

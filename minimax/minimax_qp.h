@@ -164,10 +164,14 @@ class MinimaxQp {
 
   /// Minimizer of 1/2 |e|^2 + t with every constraint of W an equality, into
   /// trial_e_, trial_t_ and trial_multipliers_. Subtracting constraint w0
-  /// from the others leaves V^T e = -delta (V = [u_w - u_w0], delta = c_w -
-  /// c_w0) and e = -(u_w0 + V mu) with V^T V mu = delta - V^T u_w0, solved
-  /// with the R of a pivoted QR of V (semi-normal equations). The
-  /// multipliers are mu and 1 - sum mu.
+  /// from the others leaves min 1/2 |e + u_w0|^2 subject to V^T e = -delta
+  /// (V = [u_w - u_w0], delta = c_w - c_w0). With the pivoted QR
+  /// V P = Q [R; 0] and z = Q^T e, the constraints fix the first k entries
+  /// of z (R^T z1 = -P^T delta) and the objective the others (z2 = -(Q^T
+  /// u_w0)_2); the multipliers mu = P nu of e = -(u_w0 + V mu) solve
+  /// R nu = -(z1 + (Q^T u_w0)_1), and the first one is 1 - sum mu. Only
+  /// orthogonal transformations touch V, so an ill-conditioned B costs
+  /// accuracy once, not squared as with the normal equations.
   bool SolveWorking(const Vector* u, const double* c) {
     const Vector& base = u[working_[0]];
     const int k = size_ - 1;
@@ -178,29 +182,30 @@ class MinimaxQp {
       return true;
     }
     differences_.resize(N, k);
-    rhs_.resize(k);
-    for (int l = 0; l < k; ++l) {
-      differences_.col(l) = u[working_[l + 1]] - base;
-      rhs_[l] = c[working_[l + 1]] - c[working_[0]];
-    }
-    rhs_.noalias() -= differences_.transpose() * base;
+    for (int l = 0; l < k; ++l) differences_.col(l) = u[working_[l + 1]] - base;
     qr_.setThreshold(kRankThreshold);
     qr_.compute(differences_);
     if (qr_.rank() < k) return false;
-    // mu = P nu with R^T R nu = P^T rhs.
-    permuted_.resize(k);
-    for (int l = 0; l < k; ++l) permuted_[l] = rhs_[qr_.colsPermutation().indices()[l]];
+    const auto& permutation = qr_.colsPermutation().indices();
     const auto r = qr_.matrixQR().topLeftCorner(k, k).template triangularView<Eigen::Upper>();
+    Vector w = base;  // Q^T u_w0
+    qr_.householderQ().transpose().applyThisOnTheLeft(w, workspace_);
+    Vector z = -w;
+    permuted_.resize(k);
+    for (int l = 0; l < k; ++l) {
+      const int column = permutation[l];
+      permuted_[l] = -(c[working_[column + 1]] - c[working_[0]]);
+    }
     r.transpose().solveInPlace(permuted_);
+    z.head(k) = permuted_;
+    trial_e_ = z;
+    qr_.householderQ().applyThisOnTheLeft(trial_e_, workspace_);
+    permuted_ = -(z.head(k) + w.head(k));
     r.solveInPlace(permuted_);
     double sum = 0.0;
-    trial_e_ = -base;
     for (int l = 0; l < k; ++l) {
-      const double mu = permuted_[l];
-      const int column = qr_.colsPermutation().indices()[l];
-      trial_multipliers_[column + 1] = mu;
-      trial_e_ -= mu * differences_.col(column);
-      sum += mu;
+      trial_multipliers_[permutation[l] + 1] = permuted_[l];
+      sum += permuted_[l];
     }
     trial_multipliers_[0] = 1.0 - sum;
     trial_t_ = c[working_[0]] + base.dot(trial_e_);
@@ -232,8 +237,8 @@ class MinimaxQp {
   Vector trial_e_ = Vector::Zero();
   double trial_t_ = 0.0;
   DiffMatrix differences_;
-  SmallVector rhs_;
   SmallVector permuted_;
+  Eigen::Matrix<double, 1, 1> workspace_;
   Eigen::ColPivHouseholderQR<DiffMatrix> qr_{N, N};
 };
 

@@ -60,6 +60,7 @@ class QuasiNewton {
     if (std::isnan(big_f)) return InfeasibleStart(summary);
     summary.initial_value = -big_f;
     bfgs_.Reset();
+    shift_ = 0.0;
     ComputeGradients(problem, x, m, gradients_.data(), summary);
 
     for (;;) {
@@ -68,7 +69,7 @@ class QuasiNewton {
         break;
       }
       const double unit = std::max(1.0, std::abs(big_f));
-      bfgs_.Factor();
+      bfgs_.Factor(shift_);
       for (int i = 0; i < m; ++i) {
         bfgs_.ToMetric(gradients_[i], &u_[i]);
         c_[i] = h_[i] - big_f;
@@ -92,10 +93,12 @@ class QuasiNewton {
       }
       const double min_alpha = options.min_step * std::max(1.0, x.norm()) / d_norm;
       double trial_f = 0.0;
-      if (!LineSearch(problem, x, level, min_alpha, m, options, &trial_f, summary)) {
+      double alpha = 1.0;
+      if (!LineSearch(problem, x, level, min_alpha, m, options, &trial_f, &alpha, summary)) {
         summary.termination = Termination::kStepTooSmall;
         break;
       }
+      AdaptShift(alpha, (big_f - trial_f) / -level, d_norm);
       // trial_x_ and trial_h_ hold the accepted point.
       ComputeGradients(problem, trial_x_, m, new_gradients_.data(), summary);
       Vector y = Vector::Zero();
@@ -163,6 +166,28 @@ class QuasiNewton {
     for (int i = 0; i < m; ++i) g[i] = -g[i];
   }
 
+  /// Levenberg-style shift of B for the next QP. Where the Lagrangian has
+  /// little or negative curvature, damped BFGS leaves B small along the step
+  /// and the QP step far too long, so every line search backtracks. A step
+  /// cut to alpha d raises the curvature along d by 1/alpha (as if B had
+  /// been that much stiffer). A full step releases the shift by how well
+  /// the model predicted it: tenfold when it gained 3/4 of the prediction,
+  /// twofold from 1/4, not at all below (releasing it at once makes the
+  /// steps along a flat valley swing between too long and too short).
+  void AdaptShift(double alpha, double ratio, double d_norm) {
+    if (alpha >= 1.0) {
+      if (ratio >= 0.75) {
+        shift_ *= 0.1;
+      } else if (ratio >= 0.25) {
+        shift_ *= 0.5;
+      }
+      return;
+    }
+    bs_.noalias() = bfgs_.B() * d_;
+    const double curvature = d_.dot(bs_) / (d_norm * d_norm) + shift_;
+    shift_ += (1.0 / alpha - 1.0) * curvature;
+  }
+
   /// Keeps the QP's working set and multipliers, which a second-order
   /// correction overwrites, for the Lagrangian and the BFGS update.
   void SaveMultipliers() {
@@ -204,7 +229,9 @@ class QuasiNewton {
   /// when the full step fails. On success the point is in trial_x_, its h in
   /// trial_h_ and F there in *trial_f.
   bool LineSearch(const P& problem, const Vector& x, double level, double min_alpha, int m,
-                  const Options& options, double* trial_f, Summary& summary) {
+                  const Options& options, double* trial_f, double* accepted_alpha,
+                  Summary& summary) {
+    *accepted_alpha = 1.0;
     const double big_f = *std::max_element(h_.begin(), h_.begin() + m);
     trial_x_ = x + d_;
     double f_trial = Evaluate(problem, trial_x_, trial_h_.data(), m, summary);
@@ -233,6 +260,7 @@ class QuasiNewton {
       f_trial = Evaluate(problem, trial_x_, trial_h_.data(), m, summary);
       if (f_trial <= big_f + options.armijo * alpha * level) {
         *trial_f = f_trial;
+        *accepted_alpha = alpha;
         return true;
       }
     }
@@ -251,6 +279,8 @@ class QuasiNewton {
   std::array<double, N + 1> support_weight_{};
   int support_size_ = 0;
   Vector d_ = Vector::Zero();
+  Vector bs_ = Vector::Zero();
+  double shift_ = 0.0;  ///< Added to the diagonal of B in the QP (AdaptShift).
   Vector correction_ = Vector::Zero();
   Vector trial_x_ = Vector::Zero();
   Vector probe_x_ = Vector::Zero();
