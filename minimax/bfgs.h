@@ -53,6 +53,9 @@ class DampedBfgs {
     return true;
   }
 
+  /// B *= factor (factor > 0).
+  void Scale(double factor) { b_ *= factor; }
+
   /// Cholesky factor L of B + shift I = L L^T (shift >= 0, units of B).
   /// Returns false (and resets B to the identity times its mean diagonal)
   /// if B lost definiteness to rounding.

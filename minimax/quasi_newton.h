@@ -181,6 +181,12 @@ class QuasiNewton {
       } else if (ratio >= 0.25) {
         shift_ *= 0.5;
       }
+      // The linear model predicts -t = -g.d, the quadratic one -(t + d.B.d/2):
+      // a step that gains nearly all of -t met far less curvature than B
+      // holds, which damped BFGS unlearns only one direction at a time (on
+      // affine pieces it never sees curvature at all). Soften B as a whole.
+      if (ratio >= 0.9 && shift_ == 0.0) bfgs_.Scale(0.25);
+      if (shift_ < 1e-12 * bfgs_.B().diagonal().mean()) shift_ = 0.0;
       return;
     }
     bs_.noalias() = bfgs_.B() * d_;

@@ -23,3 +23,8 @@ tetopt_add_test(test_minimax_ceres
 tetopt_add_test(test_minimax_subspace
   SOURCES affine_subspace_test.cpp
   LIBS tetopt_minimax)
+
+# The Luksan-Vlcek V-798 problems: gradients, quasi-Newton accuracy and cost.
+tetopt_add_test(test_minimax_v798
+  SOURCES luksan_vlcek_test.cpp
+  LIBS tetopt_minimax)

@@ -6,6 +6,9 @@
 #include <cmath>
 #include <iostream>
 #include <random>
+#include <string>
+#include <tuple>
+#include <vector>
 
 #include <catch2/catch.hpp>
 
@@ -31,23 +34,35 @@ double MaxValue(const T& problem, const typename T::Vector& x) {
   return *std::max_element(f.begin(), f.end());
 }
 
+/// The three configurations every classic problem is solved with: the
+/// first-order method with either slope source, and the quasi-Newton mode.
+std::vector<Options> AllConfigurations() {
+  Options analytic, difference, quasi_newton;
+  difference.slopes = SlopeSource::kForwardDifference;
+  quasi_newton.method = Method::kQuasiNewton;
+  return {analytic, difference, quasi_newton};
+}
+
+std::string Describe(const Options& options) {
+  return options.method == Method::kQuasiNewton ? std::string(ToString(options.method))
+                                                : std::string(ToString(options.slopes));
+}
+
 TEMPLATE_LIST_TEST_CASE("Classic minimax problems reach the published optimum",
                         "[minimax][known_answer]", test::AllProblems) {
   const TestType problem;
   const test::ProblemRef<TestType::kDim> ref(problem);
-  for (SlopeSource slopes : {SlopeSource::kAnalytic, SlopeSource::kForwardDifference}) {
-    Options options;
-    options.slopes = slopes;
+  for (const Options& options : AllConfigurations()) {
     typename TestType::Vector x = TestType::Start();
     const Summary summary = Minimize(ref, x, options);
     const double error = std::abs(summary.final_value - TestType::kOptimum);
-    std::cout << TestType::kName << " (" << ToString(slopes) << "): F = " << summary.final_value
+    std::cout << TestType::kName << " (" << Describe(options) << "): F = " << summary.final_value
               << ", |F - F*| = " << error << ", iterations = " << summary.iterations
               << ", value evaluations = " << summary.function_evaluations
               << ", gradients = " << summary.gradient_evaluations
               << ", active = " << summary.active_set_size << ", " << ToString(summary.termination)
               << "\n";
-    INFO(TestType::kName << " with " << ToString(slopes) << " slopes");
+    INFO(TestType::kName << " with " << Describe(options));
     CHECK(error <= kKnownAnswerTolerance * std::max(1.0, std::abs(TestType::kOptimum)));
     // The summary describes the returned point, and the solve only improves.
     CHECK(MaxValue(problem, x) == summary.final_value);
@@ -81,6 +96,7 @@ struct Scaled {
 
 TEMPLATE_LIST_TEST_CASE("Classic problems are solved in any units of f and x",
                         "[minimax][known_answer]", test::AllProblems) {
+  for (Method method : {Method::kFirstOrder, Method::kQuasiNewton}) {
   for (double s : {1e-3, 1e3}) {
     for (double c : {1e-3, 1e3}) {
       using Ref = test::ProblemRef<TestType::kDim>;
@@ -88,11 +104,45 @@ TEMPLATE_LIST_TEST_CASE("Classic problems are solved in any units of f and x",
       const Scaled<Ref> scaled{Ref(raw), s, c};
       const Ref problem(scaled);
       typename TestType::Vector x = TestType::Start() / c;
-      const Summary summary = Minimize(problem, x);
+      Options options;
+      options.method = method;
+      const Summary summary = Minimize(problem, x, options);
       const double optimum = s * TestType::kOptimum;
-      INFO(TestType::kName << " with f scaled by " << s << " and x by " << 1 / c << ": "
-                           << ToString(summary.termination));
+      INFO(TestType::kName << " (" << ToString(method) << ") with f scaled by " << s
+                           << " and x by " << 1 / c << ": " << ToString(summary.termination));
       CHECK(std::abs(summary.final_value - optimum) <= kScaledTolerance * std::max(1.0, std::abs(optimum)));
+    }
+  }
+  }
+}
+
+/// The convex problems: from any start their optimum is F*.
+using ConvexProblems = std::tuple<test::Cb2, test::Cb3, test::Dem, test::Ql, test::Lq,
+                                  test::Mifflin1, test::RosenSuzuki, test::Shor, test::Maxquad,
+                                  test::MaxQ, test::MaxL, test::Goffin, test::Ball600>;
+
+TEMPLATE_LIST_TEST_CASE("Convex problems are solved from perturbed starts by both methods",
+                        "[minimax][known_answer]", ConvexProblems) {
+  const TestType raw;
+  const test::ProblemRef<TestType::kDim> ref(raw);
+  std::mt19937 random(29);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  for (int trial = 0; trial < 5; ++trial) {
+    typename TestType::Vector start = TestType::Start();
+    for (int i = 0; i < TestType::kDim; ++i) start[i] += normal(random);
+    for (Method method : {Method::kFirstOrder, Method::kQuasiNewton}) {
+      Options options;
+      options.method = method;
+      typename TestType::Vector x = start;
+      const Summary summary = Minimize(ref, x, options);
+      INFO(TestType::kName << " (" << ToString(method) << ") trial " << trial << ": "
+                           << ToString(summary.termination));
+      // The first-order mode creeps along Mifflin 1's curved kink and
+      // stops at the iteration limit, from trial 0 with an error of 1.9e-6:
+      // a known limit of the method (docs/MINIMAX.md), checked at 1e-5.
+      const bool creeps = method == Method::kFirstOrder && std::string(TestType::kName) == "Mifflin1";
+      CHECK(std::abs(summary.final_value - TestType::kOptimum) <=
+            (creeps ? 1e-5 : kScaledTolerance) * std::max(1.0, std::abs(TestType::kOptimum)));
     }
   }
 }

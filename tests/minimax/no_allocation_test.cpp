@@ -18,6 +18,7 @@
 #include "minimax/minimize_max.h"
 #include "minimax/solver.h"
 #include "tests/minimax/classic_problems.h"
+#include "tests/minimax/luksan_vlcek.h"
 #include "tests/minimax/problem_ref.h"
 
 namespace {
@@ -55,13 +56,11 @@ namespace {
 /// Solves once to warm up, then solves again from the start with heap
 /// allocation forbidden; returns the operator new calls of the second solve.
 template <typename T>
-long AllocationsOfWarmSolve(SlopeSource slopes, Summary* summary) {
+long AllocationsOfWarmSolve(const Options& options, Summary* summary) {
   const T raw;
   using Ref = test::ProblemRef<T::kDim>;
   const Ref ref(raw);
   const MinimizeMax<Ref> problem(ref);
-  Options options;
-  options.slopes = slopes;
   Solver<MinimizeMax<Ref>> solver(options);
   typename T::Vector x = T::Start();
   solver.Solve(problem, x);
@@ -84,10 +83,14 @@ TEST_CASE("The allocation counter sees allocations", "[minimax][allocation]") {
 
 TEMPLATE_LIST_TEST_CASE("A warmed-up solve allocates nothing", "[minimax][allocation]",
                         test::AllProblems) {
-  for (SlopeSource slopes : {SlopeSource::kAnalytic, SlopeSource::kForwardDifference}) {
+  Options analytic, difference, quasi_newton;
+  difference.slopes = SlopeSource::kForwardDifference;
+  quasi_newton.method = Method::kQuasiNewton;
+  for (const Options& options : {analytic, difference, quasi_newton}) {
     Summary summary;
-    const long allocations = AllocationsOfWarmSolve<TestType>(slopes, &summary);
-    INFO(TestType::kName << " with " << ToString(slopes) << " slopes");
+    const long allocations = AllocationsOfWarmSolve<TestType>(options, &summary);
+    INFO(TestType::kName << " with " << ToString(options.method) << ", "
+                         << ToString(options.slopes) << " slopes");
     CHECK(allocations == 0);
     // The solve did real work inside the window.
     CHECK(summary.function_evaluations > 1);
@@ -112,10 +115,27 @@ struct Subset {
   }
 };
 
+TEMPLATE_LIST_TEST_CASE("A warmed-up solve of a V-798 problem allocates nothing",
+                        "[minimax][allocation]", test::LuksanVlcekProblems) {
+  Options first_order, quasi_newton;
+  quasi_newton.method = Method::kQuasiNewton;
+  for (const Options& options : {first_order, quasi_newton}) {
+    Summary summary;
+    const long allocations = AllocationsOfWarmSolve<TestType>(options, &summary);
+    INFO(TestType::kName << " with " << ToString(options.method));
+    CHECK(allocations == 0);
+    CHECK(summary.function_evaluations > 1);
+  }
+}
+
 TEST_CASE("A solver warmed on many functions does not allocate for fewer",
           "[minimax][allocation]") {
+  const Method method = GENERATE(Method::kFirstOrder, Method::kQuasiNewton);
+  INFO(ToString(method));
+  Options options;
+  options.method = method;
   const test::Ball600 big;
-  Solver<Subset> solver;
+  Solver<Subset> solver(options);
   Eigen::Vector3d x = test::Ball600::Start();
   solver.Solve(Subset{&big, 600}, x);
   x = test::Ball600::Start();

@@ -7,11 +7,13 @@
 #include <limits>
 #include <numbers>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include <Eigen/LU>
 #include <catch2/catch.hpp>
 
+#include "minimax/minimax_qp.h"
 #include "minimax/minimize_max.h"
 #include "minimax/solver.h"
 #include "tests/minimax/classic_problems.h"
@@ -105,8 +107,11 @@ void CheckAffineAgainstLp(unsigned seed) {
     const double optimum = LpOptimumByVertices(problem);
     Eigen::Matrix<double, N, 1> x =
         Eigen::Matrix<double, N, 1>::NullaryExpr([&] { return normal(random); });
-    const Summary summary = Maximize(problem, x);
-    INFO("dimension " << N << " trial " << trial << ": " << ToString(summary.termination));
+    Options options;
+    options.method = trial % 2 == 0 ? Method::kFirstOrder : Method::kQuasiNewton;
+    const Summary summary = Maximize(problem, x, options);
+    INFO("dimension " << N << " trial " << trial << " (" << ToString(options.method)
+                      << "): " << ToString(summary.termination));
     CHECK(summary.final_value == Approx(optimum).margin(1e-7));
     CHECK(problem.Phi(x) == summary.final_value);
     CHECK(summary.active_set_size >= 1);
@@ -169,10 +174,14 @@ struct Wedge {
 };
 
 TEST_CASE("Degenerate active sets: duplicated, parallel and more than n + 1", "[minimax][solver]") {
+  const Method method = GENERATE(Method::kFirstOrder, Method::kQuasiNewton);
+  INFO(ToString(method));
+  Options options;
+  options.method = method;
   SECTION("48 pieces meeting at the optimum of a 2-D problem") {
     const Affine<2> problem = Pyramid();
     Eigen::Vector2d x(0.3, -0.2);
-    const Summary summary = Maximize(problem, x);
+    const Summary summary = Maximize(problem, x, options);
     CHECK(summary.final_value >= -1e-9);
     CHECK(x.norm() < 1e-8);
     CHECK(summary.termination == Termination::kKuhnTucker);
@@ -180,14 +189,14 @@ TEST_CASE("Degenerate active sets: duplicated, parallel and more than n + 1", "[
   }
   SECTION("every piece of DEM three times") {
     Eigen::Vector2d x = test::Dem::Start();
-    const Summary summary = Maximize(TripleDem{}, x);
+    const Summary summary = Maximize(TripleDem{}, x, options);
     CHECK(-summary.final_value == Approx(test::Dem::kOptimum).margin(1e-7));
     CHECK(summary.active_set_size == 9);
     CHECK(summary.termination == Termination::kKuhnTucker);
   }
   SECTION("pieces with parallel gradients that meet on a line") {
     Eigen::Vector2d x(0.7, 0.4);
-    const Summary summary = Maximize(Wedge{}, x);
+    const Summary summary = Maximize(Wedge{}, x, options);
     CHECK(summary.final_value == Approx(0.0).margin(1e-9));
     CHECK(std::abs(x[0]) < 1e-9);
     CHECK(summary.active_set_size == 4);
@@ -195,9 +204,13 @@ TEST_CASE("Degenerate active sets: duplicated, parallel and more than n + 1", "[
 }
 
 TEST_CASE("An optimal start stops at once with the Kuhn-Tucker termination", "[minimax][solver]") {
-  auto check_immediate = [](const auto& problem, auto x) {
+  const Method method = GENERATE(Method::kFirstOrder, Method::kQuasiNewton);
+  INFO(ToString(method));
+  Options options;
+  options.method = method;
+  auto check_immediate = [&options](const auto& problem, auto x) {
     const auto start = x;
-    const Summary summary = Maximize(problem, x);
+    const Summary summary = Maximize(problem, x, options);
     CHECK(summary.termination == Termination::kKuhnTucker);
     CHECK(summary.iterations == 0);
     CHECK(summary.function_evaluations == 1);
@@ -246,15 +259,20 @@ constexpr double kBlockedTolerance = 1e-10;
 
 TEST_CASE("A feasibility callback keeps every trial point feasible", "[minimax][solver]") {
   static_assert(HasFeasibility<Blocked>);
-  for (SlopeSource slopes : {SlopeSource::kAnalytic, SlopeSource::kForwardDifference}) {
+  for (const auto& [method, slopes] :
+       {std::pair(Method::kFirstOrder, SlopeSource::kAnalytic),
+        std::pair(Method::kFirstOrder, SlopeSource::kForwardDifference),
+        std::pair(Method::kQuasiNewton, SlopeSource::kAnalytic)}) {
     // From (-4, 2) the ascent meets the ridge x1 = 0.5 before the fence and
     // then runs along it to the optimum. From (-1, 3) it meets the fence
     // first and stops there (a refused trial point is a failed step; the
     // solver does not project onto the fence), so only the guarantees hold.
     for (const Eigen::Vector2d start : {Eigen::Vector2d(-4.0, 2.0), Eigen::Vector2d(-1.0, 3.0)}) {
-      INFO(ToString(slopes) << " from (" << start[0] << ", " << start[1] << ")");
+      INFO(ToString(method) << ", " << ToString(slopes) << " from (" << start[0] << ", "
+                            << start[1] << ")");
       Blocked problem;
       Options options;
+      options.method = method;
       options.slopes = slopes;
       Eigen::Vector2d x = start;
       const Summary summary = Maximize(problem, x, options);
@@ -265,7 +283,12 @@ TEST_CASE("A feasibility callback keeps every trial point feasible", "[minimax][
       CHECK(problem.IsFeasible(x));
       CHECK(summary.final_value > summary.initial_value);
       CHECK(summary.final_value <= -1.25);
-      if (start[0] != -4.0) continue;
+      // The quasi-Newton mode's first steps jump to the fence from either
+      // start (B = I knows no length scale), and a refused point is a failed
+      // step for it too: it stops on the fence short of the optimum
+      // (measured: x = (1, 0.69), F = -1.48 from (-4, 2)). Only the
+      // guarantees above hold for it.
+      if (start[0] != -4.0 || method == Method::kQuasiNewton) continue;
       // The constrained optimum: x = (1, 0.5), phi = -1.25.
       CHECK(x[0] == Approx(1.0).margin(kBlockedTolerance));
       CHECK(x[1] == Approx(0.5).margin(kBlockedTolerance));
@@ -275,9 +298,12 @@ TEST_CASE("A feasibility callback keeps every trial point feasible", "[minimax][
 }
 
 TEST_CASE("An infeasible start returns at once", "[minimax][solver]") {
+  const Method method = GENERATE(Method::kFirstOrder, Method::kQuasiNewton);
+  Options options;
+  options.method = method;
   Blocked problem;
   Eigen::Vector2d x(1.5, 0.0);
-  const Summary summary = Maximize(problem, x);
+  const Summary summary = Maximize(problem, x, options);
   CHECK(summary.termination == Termination::kInfeasibleStart);
   CHECK(problem.values_calls == 0);
   CHECK(x == Eigen::Vector2d(1.5, 0.0));
@@ -302,13 +328,17 @@ struct Cap {
 };
 
 TEST_CASE("Non-finite values act as infeasible trial points", "[minimax][solver]") {
+  const Method method = GENERATE(Method::kFirstOrder, Method::kQuasiNewton);
+  INFO(ToString(method));
+  Options options;
+  options.method = method;
   Eigen::Vector2d x(0.0, 0.2);
-  const Summary summary = Maximize(Cap{}, x);
+  const Summary summary = Maximize(Cap{}, x, options);
   CHECK(summary.final_value == Approx(std::sqrt(0.5)).margin(1e-6));
   CHECK(x.norm() < 1.0);
 
   Eigen::Vector2d outside(2.0, 0.0);
-  CHECK(Maximize(Cap{}, outside).termination == Termination::kInfeasibleStart);
+  CHECK(Maximize(Cap{}, outside, options).termination == Termination::kInfeasibleStart);
 }
 
 TEST_CASE("MinimizeMax negates values and gradients and forwards feasibility",
@@ -343,13 +373,17 @@ TEST_CASE("MinimizeMax negates values and gradients and forwards feasibility",
 }
 
 TEST_CASE("A reused solver gives the results of a fresh one", "[minimax][solver]") {
+  const Method method = GENERATE(Method::kFirstOrder, Method::kQuasiNewton);
+  INFO(ToString(method));
+  Options options;
+  options.method = method;
   std::mt19937 random(21);
-  Solver<Affine<2>> reused;
+  Solver<Affine<2>> reused(options);
   for (int extra : {2, 40, 3, 40}) {
     const Affine<2> problem = RandomAffine<2>(random, extra);
     Eigen::Vector2d x1(0.5, -0.5), x2 = x1;
     const Summary first = reused.Solve(problem, x1);
-    const Summary second = Solver<Affine<2>>().Solve(problem, x2);
+    const Summary second = Solver<Affine<2>>(options).Solve(problem, x2);
     CHECK(x1 == x2);
     CHECK(first.final_value == second.final_value);
     CHECK(first.iterations == second.iterations);
@@ -387,6 +421,82 @@ TEST_CASE("Termination and SlopeSource names round-trip", "[minimax][solver]") {
   SlopeSource s = SlopeSource::kForwardDifference;
   CHECK_FALSE(FromString("", &s));
   CHECK(s == SlopeSource::kForwardDifference);
+  for (Method m : {Method::kFirstOrder, Method::kQuasiNewton}) {
+    Method parsed = Method::kFirstOrder;
+    CHECK(FromString(ToString(m), &parsed));
+    CHECK(parsed == m);
+  }
+  Method m = Method::kQuasiNewton;
+  CHECK_FALSE(FromString("sqp", &m));
+  CHECK(m == Method::kQuasiNewton);
+  for (QpStatus q : {QpStatus::kOptimal, QpStatus::kDegenerate, QpStatus::kMaxIterations}) {
+    QpStatus parsed = QpStatus::kOptimal;
+    CHECK(FromString(ToString(q), &parsed));
+    CHECK(parsed == q);
+  }
+}
+
+/// min 1/2 |e|^2 + t s.t. c_i + u_i . e <= t, checked by its optimality
+/// certificate: feasibility, multipliers >= 0 summing to 1 on constraints
+/// that are tight, e = -sum l_i u_i, and a zero duality gap against the
+/// dual objective sum l_i c_i - 1/2 |e|^2.
+template <int N>
+void CheckQp(const std::vector<Eigen::Matrix<double, N, 1>>& u, const std::vector<double>& c) {
+  MinimaxQp<N> qp;
+  const int count = static_cast<int>(u.size());
+  REQUIRE(qp.Solve(u.data(), c.data(), count) == QpStatus::kOptimal);
+  const Eigen::Matrix<double, N, 1>& e = qp.Step();
+  const double t = qp.Level();
+  double scale = 1.0;
+  for (int i = 0; i < count; ++i) scale = std::max(scale, u[i].norm() * (1.0 + e.norm()));
+  for (int i = 0; i < count; ++i) CHECK(c[i] + u[i].dot(e) <= t + 1e-10 * scale);
+  Eigen::Matrix<double, N, 1> combination = Eigen::Matrix<double, N, 1>::Zero();
+  double sum = 0.0, dual = 0.0;
+  for (int k = 0; k < qp.WorkingSize(); ++k) {
+    const int i = qp.WorkingIndex(k);
+    CHECK(qp.Multiplier(k) >= 0.0);
+    CHECK(c[i] + u[i].dot(e) == Approx(t).margin(1e-10 * scale));
+    combination += qp.Multiplier(k) * u[i];
+    sum += qp.Multiplier(k);
+    dual += qp.Multiplier(k) * c[i];
+  }
+  CHECK(sum == Approx(1.0).margin(1e-12));
+  CHECK((e + combination).norm() <= 1e-10 * scale);
+  dual -= 0.5 * e.squaredNorm();
+  CHECK(0.5 * e.squaredNorm() + t == Approx(dual).margin(1e-10 * scale * scale));
+}
+
+TEST_CASE("The direction QP of the quasi-Newton mode meets its optimality certificate",
+          "[minimax][qp]") {
+  std::mt19937 random(31);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  for (int trial = 0; trial < 200; ++trial) {
+    const int count = 1 + trial % 12;
+    std::vector<Eigen::Vector3d> u(count);
+    std::vector<double> c(count);
+    for (int i = 0; i < count; ++i) {
+      u[i] = Eigen::Vector3d(normal(random), normal(random), normal(random));
+      c[i] = -std::abs(normal(random));
+    }
+    // Degenerate copies: duplicated, parallel and dependent gradients.
+    if (trial % 3 == 0 && count >= 3) {
+      u[1] = u[0];
+      u[2] = 0.5 * (u[0] + u[1]);
+    }
+    if (trial % 5 == 0 && count >= 2) {
+      u[count - 1] = -2.0 * u[0];
+      c[count - 1] = c[0];
+    }
+    INFO("trial " << trial);
+    CheckQp<3>(u, c);
+  }
+  // 48 pieces through the origin in 2-D, all tight at e = 0.
+  std::vector<Eigen::Vector2d> pyramid;
+  for (int k = 0; k < 12; ++k) {
+    const double angle = 2 * std::numbers::pi * k / 12;
+    for (double s : {1.0, 1.0, 2.0, 0.5}) pyramid.emplace_back(s * std::cos(angle), s * std::sin(angle));
+  }
+  CheckQp<2>(pyramid, std::vector<double>(pyramid.size(), 0.0));
 }
 
 }  // namespace
