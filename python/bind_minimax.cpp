@@ -128,7 +128,10 @@ minimax::Options ReadOptions(const py::dict& d) {
     else if (key == "acceptance_ratio") o.acceptance_ratio = v.cast<double>();
     else if (key == "unbounded_step") o.unbounded_step = v.cast<double>();
     else if (key == "hull_tolerance") o.hull_tolerance = v.cast<double>();
-    else if (key == "slopes") {
+    else if (key == "method") {
+      if (!minimax::FromString(v.cast<std::string>(), &o.method))
+        throw py::value_error("method must be 'first-order' or 'quasi-newton'");
+    } else if (key == "slopes") {
       if (!minimax::FromString(v.cast<std::string>(), &o.slopes))
         throw py::value_error("slopes must be 'analytic' or 'forward_difference'");
     } else {

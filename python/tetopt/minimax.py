@@ -3,8 +3,11 @@
     res = tetopt.minimax.minimize_max(fun, jac, x0)
 
 minimizes F(x) = max_i f_i(x), with fun(x) -> (m,) values and jac(x) ->
-(m, n) gradients, by the active-set method of Freitag and Ollivier-Gooch
-(the min-norm point of the hull of the active gradients as the direction).
+(m, n) gradients. method="first-order" is the active-set method of Freitag
+and Ollivier-Gooch (the min-norm point of the hull of the active gradients
+as the direction); method="quasi-newton" is the solver's SQP mode (a damped
+BFGS model of the Lagrangian's curvature in the same QP; docs/MINIMAX.md),
+which converges in far fewer evaluations on curved kinks.
 The solver is a C++ template of fixed dimension: the call runs the smallest
 compiled size N >= n (1-6, 8, 10, 12, 16, 20, 24, 32, 48, 64, 96 or 128;
 res.padded_dimension) with N - n coordinates that no function sees, so any
@@ -16,7 +19,7 @@ from . import _tetopt
 
 __all__ = ["minimize_max", "OptimizeResult", "METHODS"]
 
-METHODS = ("first-order",)
+METHODS = ("first-order", "quasi-newton")
 
 
 class OptimizeResult(dict):
@@ -53,4 +56,5 @@ def minimize_max(fun, jac, x0, method="first-order", **options):
     x0 = _np.asarray(x0, dtype=_np.float64)
     if x0.ndim != 1:
         raise ValueError(f"x0 must be a 1-D array, got shape {x0.shape}")
-    return OptimizeResult(_tetopt._minimize_max(fun, jac, x0.tolist(), dict(options)))
+    options = dict(options, method=method.replace("-", "_"))
+    return OptimizeResult(_tetopt._minimize_max(fun, jac, x0.tolist(), options))

@@ -1,6 +1,7 @@
 """tetopt.minimax.minimize_max on the seven public problems of the minimax
 issue (issue 3), to the accuracy the C++ known-answer test holds the solver
-to, and its handling of sizes and bad callbacks."""
+to (and, with method="quasi-newton", to issue 18's 1e-6), and its handling
+of sizes and bad callbacks."""
 import math
 
 import numpy as np
@@ -78,6 +79,16 @@ def split(problem):
 
 
 @pytest.mark.parametrize("name", sorted(PROBLEMS))
+def test_public_problems_quasi_newton(name):
+    """The SQP mode to issue 18's accuracy, in fewer calls of fun."""
+    problem, x0, optimum = PROBLEMS[name]
+    fun, jac = split(problem)
+    res = minimax.minimize_max(fun, jac, x0, method="quasi-newton")
+    assert abs(res.fun - optimum) <= 1e-6 * max(1.0, abs(optimum)), res
+    assert res.nfev <= minimax.minimize_max(fun, jac, x0).nfev
+
+
+@pytest.mark.parametrize("name", sorted(PROBLEMS))
 def test_public_problems(name):
     problem, x0, optimum = PROBLEMS[name]
     fun, jac = split(problem)
@@ -127,6 +138,8 @@ def test_bad_calls_raise():
         minimax.minimize_max(Shrinking(), jac, [2, 2])
     with pytest.raises(ValueError, match="unknown method"):
         minimax.minimize_max(fun, jac, [2, 2], method="newton")
+    with pytest.raises(ValueError, match="method must be"):
+        minimax._tetopt._minimize_max(fun, jac, [2.0, 2.0], {"method": "newton"})  # the binding's own check
     with pytest.raises(TypeError, match="unexpected option 'tolerance'"):
         minimax.minimize_max(fun, jac, [2, 2], tolerance=1.0)
     with pytest.raises(ZeroDivisionError):
