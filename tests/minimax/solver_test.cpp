@@ -267,7 +267,7 @@ TEST_CASE("A feasibility callback keeps every trial point feasible", "[minimax][
     // then runs along it to the optimum. From (-1, 3) it meets the fence
     // first and stops there (a refused trial point is a failed step; the
     // solver does not project onto the fence), so only the guarantees hold.
-    for (const Eigen::Vector2d start : {Eigen::Vector2d(-4.0, 2.0), Eigen::Vector2d(-1.0, 3.0)}) {
+    for (const Eigen::Vector2d& start : {Eigen::Vector2d(-4.0, 2.0), Eigen::Vector2d(-1.0, 3.0)}) {
       INFO(ToString(method) << ", " << ToString(slopes) << " from (" << start[0] << ", "
                             << start[1] << ")");
       Blocked problem;
