@@ -26,17 +26,23 @@ struct Move {
 class PlanScorer {
  public:
   PlanScorer(const TetMesh& mesh, const SwapContext& context, const LookaheadOptions& options)
-      : mesh_(mesh), context_(context), options_(options), local_of_(mesh.NumVertices(), kNoIndex) {}
+      : mesh_(mesh), context_(context), options_(options), smooth_(options.smooth),
+        local_of_(mesh.NumVertices(), kNoIndex) {
+    if (options.solver_max_iterations > 0) smooth_.solver.max_iterations = options.solver_max_iterations;
+  }
 
   // The neighbourhood's minimum quality after smoothing, -infinity if the
   // copy cannot be built; its minimum before in *before, the free vertices'
-  // new positions in *moves.
-  double Score(const Reconnection& plan, double* before, std::vector<Move>* moves) {
+  // new positions in *moves, and the domain volume change of the slides
+  // among them in *volume_change.
+  double Score(const Reconnection& plan, double* before, std::vector<Move>* moves, double* volume_change) {
+    *volume_change = 0.0;
+    moves->clear();
     const quality::TetQuality& quality = options_.rules.quality;
     free_.clear();
     for (int i = 0; i < plan.num_new; ++i)
       for (const Index v : plan.new_tets[i])
-        if (!context_.IsFixed(v) && std::find(free_.begin(), free_.end(), v) == free_.end()) free_.push_back(v);
+        if (IsFree(v) && std::find(free_.begin(), free_.end(), v) == free_.end()) free_.push_back(v);
     region_.assign(plan.old_tets.begin(), plan.old_tets.begin() + plan.num_old);
     for (const Index v : free_) {
       mesh_.VertexStar(v, star_);
@@ -74,23 +80,48 @@ class PlanScorer {
       return -kInfinity;  // not a valid neighbourhood; the plan is not taken
     }
     SmoothTopology topology{BuildIncidence(copy), std::vector<char>(copy.NumVertices(), 1)};
-    for (const Index v : free_) topology.boundary[local_of_[v]] = 0;
-    const auto smoother = MakeVertexSmoother(options_.smooth, copy, topology);
+    // Sliding vertices keep their facet's or segment's freedom on the copy,
+    // whose own boundary is elsewhere.
+    local_slide_.kind.assign(copy.NumVertices(), SlideKind::kFixed);
+    local_slide_.direction.assign(copy.NumVertices(), Eigen::Vector3d::Zero());
+    for (const Index v : free_) {
+      if (!context_.IsFixed(v)) {
+        topology.boundary[local_of_[v]] = 0;
+      } else {
+        local_slide_.kind[local_of_[v]] = options_.slide->kind[v];
+        local_slide_.direction[local_of_[v]] = options_.slide->direction[v];
+      }
+    }
+    const auto smoother = MakeVertexSmoother(smooth_, copy, topology);
+    const double base_change = context_.volume_change() + plan.volume_change;
+    BoundarySlider slider(smooth_, copy, topology, local_slide_, context_.volume_budget(), base_change);
     for (int sweep = 0; sweep < options_.sweeps; ++sweep) {
       bool moved = false;
-      for (const Index v : free_) moved = smoother->Move(local_of_[v]) == MoveResult::kApplied || moved;
+      for (const Index v : free_) {
+        const Index x = local_of_[v];
+        const MoveResult result = context_.IsFixed(v) ? slider.Move(x) : smoother->Move(x);
+        ++calls_;
+        moved = result == MoveResult::kApplied || moved;
+      }
       if (!moved) break;
     }
+    *volume_change = slider.volume_change() - base_change;
     double after = kInfinity;
     for (Index t = 0; t < copy.NumTetSlots(); ++t) after = std::min(after, TetQualityOf(copy, quality, t));
-    moves->clear();
     for (const Index v : free_)
       if (copy.Point(local_of_[v]) != mesh_.Point(v)) moves->push_back({v, copy.Point(local_of_[v])});
     Reset();
     return after;
   }
 
+  /// Vertex moves tried on copies so far.
+  std::int64_t calls() const { return calls_; }
+
  private:
+  bool IsFree(Index v) const {
+    return !context_.IsFixed(v) || (options_.slide != nullptr && options_.slide->IsSlidable(v));
+  }
+
   void Reset() {
     for (const Index v : globals_) local_of_[v] = kNoIndex;
     globals_.clear();
@@ -99,7 +130,10 @@ class PlanScorer {
   const TetMesh& mesh_;
   const SwapContext& context_;
   const LookaheadOptions& options_;
+  SmoothOptions smooth_;  // options_.smooth with the lookahead's iteration limit
   std::vector<Index> local_of_, globals_, free_, region_, star_;
+  SlideConstraints local_slide_;
+  std::int64_t calls_ = 0;
 };
 
 }  // namespace
@@ -134,17 +168,18 @@ LookaheadSummary LookaheadPass(TetMesh& mesh, SwapContext& context, const Lookah
     if (!mesh.IsLive(t) || mesh.TetVertices(t) != tried[i]) continue;
     ++summary.tets_tried;
     Reconnection plan, best;
-    double best_gain = 0.0;
+    double best_gain = 0.0, best_volume = 0.0;
     const auto consider = [&](ReconnectResult result) {
       if (result != ReconnectResult::kApplied) return;
       ++summary.plans_scored;
-      double before = 0.0;
-      const double after = scorer.Score(plan, &before, &moves);
+      double before = 0.0, volume = 0.0;
+      const double after = scorer.Score(plan, &before, &moves, &volume);
       const double gain = after - before;
       if (after > before + rules.relative_margin * std::abs(before) && gain > best_gain) {
         best_gain = gain;
         best = plan;
         best_moves = moves;
+        best_volume = volume;
       }
     };
     const Tet v = mesh.TetVertices(t);
@@ -156,6 +191,7 @@ LookaheadSummary LookaheadPass(TetMesh& mesh, SwapContext& context, const Lookah
     std::array<Index, kMaxNewTets> ids;
     if (ApplyReconnection(mesh, context, best, ids.data()) != ReconnectResult::kApplied) continue;
     for (const Move& m : best_moves) mesh.SetPoint(m.v, m.x);
+    context.Spend(best_volume);
     ++summary.applied;
     summary.moves += static_cast<std::int64_t>(best_moves.size());
     if (options.touched_vertices != nullptr) {
@@ -164,6 +200,7 @@ LookaheadSummary LookaheadPass(TetMesh& mesh, SwapContext& context, const Lookah
       for (const Move& m : best_moves) (*options.touched_vertices)[m.v] = 1;
     }
   }
+  summary.smoothing_calls = scorer.calls();
   summary.worst_after = kInfinity;
   for (Index t = 0; t < mesh.NumTetSlots(); ++t)
     if (mesh.IsLive(t)) summary.worst_after = std::min(summary.worst_after, TetQualityOf(mesh, quality, t));

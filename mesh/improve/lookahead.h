@@ -20,6 +20,7 @@
 #include "mesh/core/run_limits.h"
 #include "mesh/core/tet_mesh.h"
 #include "mesh/reconnect/reconnection.h"
+#include "mesh/smooth/boundary_slide.h"
 #include "mesh/smooth/smooth_options.h"
 #include "mesh/swap/swap_context.h"
 
@@ -38,6 +39,13 @@ struct LookaheadOptions {
   double window = 0.05;
   /// Smoothing sweeps over a plan's free vertices.
   int sweeps = 3;
+  /// Iteration limit of each solve on a copy (0: the smoother's own).
+  int solver_max_iterations = 0;
+  /// If set (not owned, for this mesh), the slidable boundary vertices of a
+  /// plan (SlideConstraints::IsSlidable) are free too: they slide within
+  /// their facet or segment on the copy, as the focused smoothing slides
+  /// them (mesh/smooth/boundary_slide.h), within the context's volume budget.
+  const SlideConstraints* slide = nullptr;
   /// If set (not owned, one flag per vertex), the vertices of every applied
   /// plan's tets are flagged.
   std::vector<char>* touched_vertices = nullptr;
@@ -48,6 +56,7 @@ struct LookaheadOptions {
 struct LookaheadSummary {
   std::int64_t tets_tried = 0;  ///< worst tets whose plans were scored
   std::int64_t plans_scored = 0;  ///< valid plans smoothed and scored
+  std::int64_t smoothing_calls = 0;  ///< vertex moves tried on the copies
   std::int64_t applied = 0;     ///< plans applied
   std::int64_t moves = 0;       ///< vertex positions changed by the applied plans
   double worst_before = 0.0;    ///< minimum quality over the mesh (quality units)
@@ -56,7 +65,8 @@ struct LookaheadSummary {
 
 /// Runs one lookahead pass on mesh in place; context must have been built
 /// for this mesh. Boundary and other fixed vertices (SwapContext::IsFixed)
-/// never move. Never inverts a tet and never lowers the minimum quality
+/// never move, except the slidable ones with options.slide, which move
+/// within their facet or segment. Never inverts a tet and never lowers the minimum quality
 /// over the mesh.
 LookaheadSummary LookaheadPass(TetMesh& mesh, SwapContext& context, const LookaheadOptions& options);
 

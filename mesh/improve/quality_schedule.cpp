@@ -132,6 +132,10 @@ ScheduleSummary RunQualitySchedule(TetMesh& mesh, SwapContext& context, const Sc
   lookahead.max_tets = options.lookahead_tets;
   lookahead.touched_vertices = &changed;
   lookahead.stop = options.stop;
+  const bool slide = options.boundary == BoundaryMode::kSlide;
+  // The sliding freedom of each vertex (rebuilt every round), for the
+  // focused smoothing and the lookahead.
+  SlideConstraints constraints;
   summary.termination = ScheduleTermination::kRoundsDone;
   for (int round = 0; round < options.max_rounds; ++round) {
     ScheduleRound r;
@@ -145,9 +149,7 @@ ScheduleSummary RunQualitySchedule(TetMesh& mesh, SwapContext& context, const Sc
       mesh.Compact();
       const SmoothTopology topology = SmoothTopology::Build(mesh);
       const auto smoother = MakeVertexSmoother(smooth, mesh, topology);
-      const bool slide = options.boundary == BoundaryMode::kSlide;
-      const SlideConstraints constraints =
-          slide ? SlideConstraints::Build(mesh, context.facets(), context.rules().tolerance) : SlideConstraints{};
+      if (slide) constraints = SlideConstraints::Build(mesh, context.facets(), context.rules().tolerance);
       BoundarySlider slider(smooth, mesh, topology, constraints, context.volume_budget(), context.volume_change());
       // The smoother raises its own criterion's local minimum. When the
       // decisions use another measure, a move must not lower that one's
@@ -223,6 +225,7 @@ ScheduleSummary RunQualitySchedule(TetMesh& mesh, SwapContext& context, const Sc
     // One that found nothing is not repeated until the worst quality moves.
     if (worst_stalled && options.lookahead_tets > 0 && standing.worst > lookahead_found_nothing_at) {
       lookahead.rules = reconnect.rules;
+      lookahead.slide = slide ? &constraints : nullptr;
       const LookaheadSummary l = LookaheadPass(mesh, context, lookahead);
       ++summary.lookahead_passes;
       summary.lookahead_applied += l.applied;

@@ -72,7 +72,8 @@ struct ScheduleOptions {
   bool release_locked_floor = true;
   /// When the worst quality stalls, a lookahead pass (mesh/improve/lookahead.h)
   /// tries the reconnections of this many worst tets that pay only after
-  /// smoothing (0: none).
+  /// smoothing (0: none). With boundary sliding, the lookahead slides the
+  /// plans' boundary vertices too.
   int lookahead_tets = 24;
   /// If set (not owned), polled by both stages.
   StopCheck* stop = nullptr;

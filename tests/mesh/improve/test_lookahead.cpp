@@ -110,3 +110,56 @@ TEST_CASE("the schedule runs the lookahead at its stalls and counts what it appl
   CHECK(by_round == sch.lookahead_applied);
   CHECK(sch.worst_after == Approx(MinQuality(with, o.schedule_options.reconnect.rules.quality)));
 }
+
+// With boundary sliding, the lookahead slides the plans' boundary vertices
+// within their planar facets and along their straight segments, as the
+// focused smoothing does; corners and the other fixed vertices stay bit for
+// bit, and the volume stays within the context's budget.
+TEST_CASE("a sliding lookahead keeps boundary vertices on their facets and segments", "[lookahead][slide]") {
+  std::vector<test::CorpusMesh> corpus;
+  const TetMesh r1 = test::Generated(RandomMeshKind::kRand1, 600, 1);
+  corpus.push_back({"rand1 600 seed 1", r1});
+  corpus.push_back({"rand1 600 rotated, 17 digits",
+                    test::Placed(r1, test::TiltedRotation(), Eigen::Vector3d::Zero(), 1.0, 17)});
+  corpus.push_back({"rand2 400 seed 2", test::Generated(RandomMeshKind::kRand2, 400, 2)});
+  std::int64_t slid = 0;
+  for (const test::CorpusMesh& c : corpus) {
+    INFO(c.name);
+    const TetMesh start = Greedy(c.mesh);
+    TetMesh m = start;
+    SwapContext context(m);
+    const SlideConstraints slide = SlideConstraints::Build(m, context.facets(), context.rules().tolerance);
+    LookaheadOptions o;
+    o.max_tets = 48;
+    o.window = 0.2;
+    o.smooth = AggressiveOptions().smooth_options;
+    o.smooth.threads = 1;
+    o.slide = &slide;
+    std::vector<char> touched(m.NumVertices(), 0);
+    o.touched_vertices = &touched;
+    const LookaheadSummary s = LookaheadPass(m, context, o);
+    m.Compact();
+    CHECK(m.CheckConsistency().empty());
+    CHECK(m.CountNonPositive() == 0);
+    CHECK(test::CountCreatedNotPositiveInDoubles(start, m) == 0);
+    REQUIRE(m.NumVertices() == start.NumVertices());
+    CHECK(m.BoundaryVertexFlags() == start.BoundaryVertexFlags());
+    CHECK(std::abs(context.volume_change()) <= context.volume_budget());
+    CHECK(m.Volume() == Approx(start.Volume()).epsilon(std::max(1e-12, context.volume_budget() / start.Volume() + 1e-14)));
+    CHECK(s.worst_after >= s.worst_before);
+    CHECK(s.worst_after == MinQuality(m, o.rules.quality));
+    for (Index v = 0; v < m.NumVertices(); ++v) {
+      const Eigen::Vector3d moved = m.Point(v) - start.Point(v);
+      if (!touched[v]) CHECK(test::BitEqual(m.Point(v), start.Point(v)));
+      if (!context.IsFixed(v) || moved.isZero(0.0)) continue;
+      // A boundary vertex moved: only a slidable one, within its plane or along its line.
+      REQUIRE(slide.IsSlidable(v));
+      ++slid;
+      const double scale = std::max(1.0, start.Point(v).norm());
+      if (slide.kind[v] == SlideKind::kFacet) CHECK(std::abs(moved.dot(slide.direction[v])) <= 1e-13 * scale);
+      else CHECK(moved.cross(slide.direction[v]).norm() <= 1e-13 * scale);
+    }
+  }
+  // Some plan's best smoothing slid a boundary vertex.
+  CHECK(slid > 0);
+}
