@@ -192,6 +192,7 @@ Json ScheduleJson(const ImproveArgs& a, const ScheduleSummary& s) {
   j["locked_floor_released"] = s.floor_released != 0;
   j["lookahead_passes"] = s.lookahead_passes;
   j["lookahead_applied"] = s.lookahead_applied;
+  j["lookahead_smoothing_calls"] = s.lookahead_smoothing_calls;
   j["seconds"] = s.seconds;
   Json rounds = Json::array();
   for (const ScheduleRound& r : s.rounds) {
@@ -539,7 +540,7 @@ void RegisterImprove(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--schedule-lookahead", args->schedule.lookahead_tets,
                   "Worst tets whose reconnections the schedule tries with smoothing before it decides, "
-                  "when the worst quality stalls (0: none)")
+                  "after each round (0: none)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   cmd->add_option("--element", args->element, kElementOptionHelp);

@@ -37,10 +37,12 @@ struct LookaheadOptions {
   int max_tets = 24;
   /// Only tets below the mesh's worst quality plus this are tried (quality units).
   double window = 0.05;
-  /// Smoothing sweeps over a plan's free vertices.
-  int sweeps = 3;
+  /// Smoothing sweeps over a plan's free vertices. The schedule runs a pass
+  /// after every round, so each pass is kept short: the focused smoothing
+  /// of the next round refines what a plan starts.
+  int sweeps = 2;
   /// Iteration limit of each solve on a copy (0: the smoother's own).
-  int solver_max_iterations = 0;
+  int solver_max_iterations = 15;
   /// If set (not owned, for this mesh), the slidable boundary vertices of a
   /// plan (SlideConstraints::IsSlidable) are free too: they slide within
   /// their facet or segment on the copy, as the focused smoothing slides

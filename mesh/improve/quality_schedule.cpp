@@ -221,13 +221,17 @@ ScheduleSummary RunQualitySchedule(TetMesh& mesh, SwapContext& context, const Sc
       summary.termination = ScheduleTermination::kBudgetSpent;
       break;
     }
-    // A stalled worst may need a reconnection that pays only after smoothing.
-    // One that found nothing is not repeated until the worst quality moves.
-    if (worst_stalled && options.lookahead_tets > 0 && standing.worst > lookahead_found_nothing_at) {
+    // The worst tets may need a reconnection that pays only after
+    // smoothing: after every round (or only once the worst stalls, with
+    // lookahead_every_round false). One that found nothing is not repeated
+    // until the worst quality moves.
+    if ((worst_stalled || options.lookahead_every_round) && options.lookahead_tets > 0 &&
+        standing.worst > lookahead_found_nothing_at) {
       lookahead.rules = reconnect.rules;
       lookahead.slide = slide ? &constraints : nullptr;
       const LookaheadSummary l = LookaheadPass(mesh, context, lookahead);
       ++summary.lookahead_passes;
+      summary.lookahead_smoothing_calls += l.smoothing_calls;
       summary.lookahead_applied += l.applied;
       if (l.applied == 0) lookahead_found_nothing_at = standing.worst;
       if (l.applied > 0) {

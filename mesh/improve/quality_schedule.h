@@ -70,11 +70,16 @@ struct ScheduleOptions {
   /// once more at the end): a tet of four fixed vertices that beats the
   /// worst is then a gain.
   bool release_locked_floor = true;
-  /// When the worst quality stalls, a lookahead pass (mesh/improve/lookahead.h)
-  /// tries the reconnections of this many worst tets that pay only after
+  /// After each round, a lookahead pass (mesh/improve/lookahead.h) tries
+  /// the reconnections of this many worst tets that pay only after
   /// smoothing (0: none). With boundary sliding, the lookahead slides the
   /// plans' boundary vertices too.
   int lookahead_tets = 24;
+  /// Run the lookahead after every round; false: only once a round raises
+  /// the worst quality by less than min_worst_gain (as before session 17).
+  /// The greedy rounds raise a creeping worst quality by little for many
+  /// smoothing calls, where a lookahead that pays makes a step at once.
+  bool lookahead_every_round = true;
   /// If set (not owned), polled by both stages.
   StopCheck* stop = nullptr;
 };
@@ -109,8 +114,9 @@ struct ScheduleSummary {
   std::int64_t smoothing_calls = 0;
   std::int64_t boundary_moves = 0;   ///< accepted moves of sliding boundary vertices, all rounds
   int floor_released = 0;            ///< 1 if the locked floor was dropped (release_locked_floor)
-  std::int64_t lookahead_passes = 0;   ///< lookahead passes run (at stalls)
+  std::int64_t lookahead_passes = 0;   ///< lookahead passes run
   std::int64_t lookahead_applied = 0;  ///< reconnections the lookahead applied, with their smoothing
+  std::int64_t lookahead_smoothing_calls = 0;  ///< vertex moves the lookahead tried on its copies (not in the budget)
   double seconds = 0.0;
 };
 

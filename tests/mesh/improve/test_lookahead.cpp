@@ -96,7 +96,7 @@ TEST_CASE("the lookahead keeps every invariant and never lowers the worst qualit
 // Whether the schedule ends higher with the lookahead than without depends
 // on the path (a GCC build gains on this mesh, a clang build ties), so this
 // checks that it runs and is counted, not by how much it wins.
-TEST_CASE("the schedule runs the lookahead at its stalls and counts what it applies", "[lookahead]") {
+TEST_CASE("the schedule runs the lookahead after its rounds and counts what it applies", "[lookahead]") {
   const TetMesh input = test::Generated(RandomMeshKind::kRand1, 600, 1);
   ImproveOptions o = AggressiveOptions();
   o.smooth_options.threads = 1;
