@@ -540,7 +540,12 @@ void RegisterImprove(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--schedule-lookahead", args->schedule.lookahead_tets,
                   "Worst tets whose reconnections the schedule tries with smoothing before it decides, "
-                  "after each round (0: none)")
+                  "when the worst quality stalls (0: no lookahead at all)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cmd->add_option("--schedule-round-lookahead", args->schedule.lookahead_round_tets,
+                  "The same after a round that raised the worst quality, at most --schedule-lookahead "
+                  "(0: at stalls only)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   cmd->add_option("--element", args->element, kElementOptionHelp);
@@ -560,7 +565,7 @@ void RegisterImprove(CLI::App& app) {
   cmd->callback([args, cmd] {
     for (const char* flag : {"--quality", "--schedule-threshold", "--schedule-margin", "--schedule-window",
                              "--schedule-rounds", "--schedule-budget", "--schedule-sweeps", "--schedule-iterations",
-                             "--schedule-lookahead"}) {
+                             "--schedule-lookahead", "--schedule-round-lookahead"}) {
       if (cmd->count(flag) > 0 && args->schedule_flag.empty()) args->schedule_flag = flag;
     }
     RunImprove(*args);

@@ -53,6 +53,7 @@ std::string CheckScheduleOptions(const ScheduleOptions& o) {
   if (!(o.smoothing_calls_per_vertex >= 0.0 && std::isfinite(o.smoothing_calls_per_vertex)))
     return bad("the smoothing budget", o.smoothing_calls_per_vertex, "finite and >= 0");
   if (o.lookahead_tets < 0) return bad("the lookahead tet count", o.lookahead_tets, ">= 0");
+  if (o.lookahead_round_tets < 0) return bad("the round lookahead tet count", o.lookahead_round_tets, ">= 0");
   if (o.solver_max_iterations < 0) return bad("the solver iteration limit", o.solver_max_iterations, ">= 0");
   if (!(o.min_worst_gain >= 0.0) || !(o.min_deficit_gain >= 0.0))
     return bad("the convergence gains", std::min(o.min_worst_gain, o.min_deficit_gain), ">= 0");
@@ -129,7 +130,6 @@ ScheduleSummary RunQualitySchedule(TetMesh& mesh, SwapContext& context, const Sc
   LookaheadOptions lookahead;
   double lookahead_found_nothing_at = -std::numeric_limits<double>::infinity();
   lookahead.smooth = smooth;
-  lookahead.max_tets = options.lookahead_tets;
   lookahead.touched_vertices = &changed;
   lookahead.stop = options.stop;
   const bool slide = options.boundary == BoundaryMode::kSlide;
@@ -222,11 +222,12 @@ ScheduleSummary RunQualitySchedule(TetMesh& mesh, SwapContext& context, const Sc
       break;
     }
     // The worst tets may need a reconnection that pays only after
-    // smoothing: after every round (or only once the worst stalls, with
-    // lookahead_every_round false). One that found nothing is not repeated
-    // until the worst quality moves.
-    if ((worst_stalled || options.lookahead_every_round) && options.lookahead_tets > 0 &&
-        standing.worst > lookahead_found_nothing_at) {
+    // smoothing: the lookahead runs at stalls, on lookahead_tets tets, and
+    // after the other rounds on lookahead_round_tets. One that found
+    // nothing is not repeated until the worst quality moves.
+    lookahead.max_tets =
+        worst_stalled ? options.lookahead_tets : std::min(options.lookahead_tets, options.lookahead_round_tets);
+    if (lookahead.max_tets > 0 && standing.worst > lookahead_found_nothing_at) {
       lookahead.rules = reconnect.rules;
       lookahead.slide = slide ? &constraints : nullptr;
       const LookaheadSummary l = LookaheadPass(mesh, context, lookahead);

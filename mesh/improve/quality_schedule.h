@@ -70,16 +70,17 @@ struct ScheduleOptions {
   /// once more at the end): a tet of four fixed vertices that beats the
   /// worst is then a gain.
   bool release_locked_floor = true;
-  /// After each round, a lookahead pass (mesh/improve/lookahead.h) tries
-  /// the reconnections of this many worst tets that pay only after
+  /// When the worst quality stalls, a lookahead pass (mesh/improve/lookahead.h)
+  /// tries the reconnections of this many worst tets that pay only after
   /// smoothing (0: none). With boundary sliding, the lookahead slides the
   /// plans' boundary vertices too.
   int lookahead_tets = 24;
-  /// Run the lookahead after every round; false: only once a round raises
-  /// the worst quality by less than min_worst_gain (as before session 17).
-  /// The greedy rounds raise a creeping worst quality by little for many
-  /// smoothing calls, where a lookahead that pays makes a step at once.
-  bool lookahead_every_round = true;
+  /// After a round that did raise the worst quality, a lookahead pass on
+  /// this many worst tets, at most lookahead_tets (0: the lookahead runs at
+  /// stalls only, as before session 17). The greedy rounds can raise a creeping worst quality by
+  /// little for many smoothing calls, where a lookahead that pays makes a
+  /// step at once; half of lookahead_tets keeps its cost down.
+  int lookahead_round_tets = 12;
   /// If set (not owned), polled by both stages.
   StopCheck* stop = nullptr;
 };

@@ -243,6 +243,7 @@ TEST_CASE("bad presets and decision criteria are one-line errors") {
                                   "--schedule-threshold 0.5", "--preset aggressive --schedule-rounds -1",
                                   "--preset aggressive --schedule-window 0", "--preset aggressive --schedule-threshold nan",
                                   "--preset aggressive --schedule-lookahead -1", "--schedule-lookahead 4",
+                                  "--preset aggressive --schedule-round-lookahead -1", "--schedule-round-lookahead 4",
                                   "--coplanar-tolerance 1", "--coplanar-tolerance -1e-9",
                                   "--smooth ceres:maxmin-sine --sharpness 0"}) {
     const Run r = Tetopt("improve " + mesh.string() + " -o " + out.string() + " " + flags);
