@@ -155,6 +155,7 @@ Json ScheduleJson(const ImproveArgs& a, const ScheduleSummary& s) {
   j["locked_floor_released"] = s.floor_released != 0;
   j["lookahead_passes"] = s.lookahead_passes;
   j["lookahead_applied"] = s.lookahead_applied;
+  j["lookahead_smoothing_calls"] = s.lookahead_smoothing_calls;
   j["seconds"] = s.seconds;
   Json rounds = Json::array();
   for (const ScheduleRound& r : s.rounds) {
@@ -459,7 +460,12 @@ void AddImproveOptions(CLI::App* cmd, ImproveArgs* args) {
       ->capture_default_str();
   cmd->add_option("--schedule-lookahead", args->schedule.lookahead_tets,
                   "Worst tets whose reconnections the schedule tries with smoothing before it decides, "
-                  "when the worst quality stalls (0: none)")
+                  "when the worst quality stalls (0: no lookahead at all)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cmd->add_option("--schedule-round-lookahead", args->schedule.lookahead_round_tets,
+                  "The same after a round that raised the worst quality, at most --schedule-lookahead "
+                  "(0: at stalls only)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   cmd->add_option("--threads", args->threads,
@@ -480,7 +486,7 @@ void AddImproveOptions(CLI::App* cmd, ImproveArgs* args) {
 void NoteScheduleFlags(const CLI::App& cmd, ImproveArgs* args) {
   for (const char* flag : {"--quality", "--schedule-threshold", "--schedule-margin", "--schedule-window",
                            "--schedule-rounds", "--schedule-budget", "--schedule-sweeps", "--schedule-iterations",
-                           "--schedule-lookahead"}) {
+                           "--schedule-lookahead", "--schedule-round-lookahead"}) {
     if (cmd.count(flag) > 0 && args->schedule_flag.empty()) args->schedule_flag = flag;
   }
 }

@@ -72,8 +72,15 @@ struct ScheduleOptions {
   bool release_locked_floor = true;
   /// When the worst quality stalls, a lookahead pass (mesh/improve/lookahead.h)
   /// tries the reconnections of this many worst tets that pay only after
-  /// smoothing (0: none).
+  /// smoothing (0: none). With boundary sliding, the lookahead slides the
+  /// plans' boundary vertices too.
   int lookahead_tets = 24;
+  /// After a round that did raise the worst quality, a lookahead pass on
+  /// this many worst tets, at most lookahead_tets (0: the lookahead runs at
+  /// stalls only, as before session 17). The greedy rounds can raise a creeping worst quality by
+  /// little for many smoothing calls, where a lookahead that pays makes a
+  /// step at once; half of lookahead_tets keeps its cost down.
+  int lookahead_round_tets = 12;
   /// If set (not owned), polled by both stages.
   StopCheck* stop = nullptr;
 };
@@ -108,8 +115,9 @@ struct ScheduleSummary {
   std::int64_t smoothing_calls = 0;
   std::int64_t boundary_moves = 0;   ///< accepted moves of sliding boundary vertices, all rounds
   int floor_released = 0;            ///< 1 if the locked floor was dropped (release_locked_floor)
-  std::int64_t lookahead_passes = 0;   ///< lookahead passes run (at stalls)
+  std::int64_t lookahead_passes = 0;   ///< lookahead passes run
   std::int64_t lookahead_applied = 0;  ///< reconnections the lookahead applied, with their smoothing
+  std::int64_t lookahead_smoothing_calls = 0;  ///< vertex moves the lookahead tried on its copies (not in the budget)
   double seconds = 0.0;
 };
 
