@@ -191,7 +191,7 @@ void BindMinimax(py::module_& m) {
         if (x0.empty()) throw py::value_error("x0 must hold at least one variable");
         for (double v : x0)
           if (!std::isfinite(v)) throw py::value_error("x0 must be finite");
-        return Dispatch<1, 2, 3, 4, 5, 6, 8, 10, 12, 16, 20, 24, 32, 48, 64, 96, 128>(
+        return Dispatch<2, 4, 8, 16, 32, 64, 128>(
             std::move(fun), std::move(jac), x0, ReadOptions(options));
       },
       py::arg("fun"), py::arg("jac"), py::arg("x0"), py::arg("options"));

@@ -9,7 +9,7 @@ as the direction); method="quasi-newton" is the solver's SQP mode (a damped
 BFGS model of the Lagrangian's curvature in the same QP; docs/MINIMAX.md),
 which converges in far fewer evaluations on curved kinks.
 The solver is a C++ template of fixed dimension: the call runs the smallest
-compiled size N >= n (1-6, 8, 10, 12, 16, 20, 24, 32, 48, 64, 96 or 128;
+compiled size N >= n (2, 4, 8, 16, 32, 64 or 128;
 res.padded_dimension) with N - n coordinates that no function sees, so any
 n up to 128 works and gives the n-dimensional solve.
 """

@@ -91,7 +91,12 @@ void CheckPlacements(RandomMeshKind kind, std::int64_t points, std::uint64_t see
   const QualityReport reference = Improve(unmoved, &s);
   CAPTURE(reference.min_dihedral, reference.max_dihedral);
   REQUIRE(reference.min_dihedral > 2.0);  // the pipeline did its work
-  for (const Placement& p : Placements()) {
+  const std::vector<Placement> placements = Placements();
+  // Under the sanitizers (test_budget.h) seeds 2 and 3 check only the first
+  // rotation, in both digit counts; seed 1 checks every placement.
+  const std::size_t count = seed == 1 || test::kBudgetDivisor == 1 ? placements.size() : 2;
+  for (std::size_t k = 0; k < count; ++k) {
+    const Placement& p = placements[k];
     CAPTURE(p.name);
     const QualityReport q = Improve(Place(unmoved, p), &s);
     CAPTURE(q.min_dihedral, q.max_dihedral, s.volume_change, s.volume_budget);
