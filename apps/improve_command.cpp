@@ -170,6 +170,10 @@ Json ScheduleJson(const ImproveArgs& a, const ScheduleSummary& s) {
     k["lookahead_applied"] = r.lookahead_applied;
     k["worst"] = r.worst;
     k["deficit"] = r.deficit;
+    k["reconnect_seconds"] = r.reconnect_seconds;
+    k["smoothing_seconds"] = r.smoothing_seconds;
+    k["lookahead_seconds"] = r.lookahead_seconds;
+    k["seconds"] = r.seconds;
     rounds.push_back(std::move(k));
   }
   j["rounds"] = std::move(rounds);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <utility>
 
 #include "mesh/core/error.h"
@@ -25,8 +26,9 @@ struct Move {
 // every tet a move changes.
 class PlanScorer {
  public:
-  PlanScorer(const TetMesh& mesh, const SwapContext& context, const LookaheadOptions& options)
-      : mesh_(mesh), context_(context), options_(options), smooth_(options.smooth),
+  PlanScorer(const TetMesh& mesh, const SwapContext& context, const TetQualityCache& cache,
+             const LookaheadOptions& options)
+      : mesh_(mesh), context_(context), cache_(cache), options_(options), smooth_(options.smooth),
         local_of_(mesh.NumVertices(), kNoIndex) {
     if (options.solver_max_iterations > 0) smooth_.solver.max_iterations = options.solver_max_iterations;
   }
@@ -51,7 +53,7 @@ class PlanScorer {
     std::sort(region_.begin(), region_.end());
     region_.erase(std::unique(region_.begin(), region_.end()), region_.end());
     *before = kInfinity;
-    for (const Index t : region_) *before = std::min(*before, TetQualityOf(mesh_, quality, t));
+    for (const Index t : region_) *before = std::min(*before, cache_[t]);
 
     // The copy: the kept tets of the neighbourhood and the plan's new ones.
     MeshData data;
@@ -129,6 +131,7 @@ class PlanScorer {
 
   const TetMesh& mesh_;
   const SwapContext& context_;
+  const TetQualityCache& cache_;
   const LookaheadOptions& options_;
   SmoothOptions smooth_;  // options_.smooth with the lookahead's iteration limit
   std::vector<Index> local_of_, globals_, free_, region_, star_;
@@ -140,26 +143,23 @@ class PlanScorer {
 
 LookaheadSummary LookaheadPass(TetMesh& mesh, SwapContext& context, const LookaheadOptions& options) {
   LookaheadSummary summary;
-  const quality::TetQuality& quality = options.rules.quality;
+  std::optional<TetQualityCache> own_cache;
+  TetQualityCache& cache = options.cache != nullptr ? *options.cache : own_cache.emplace(mesh, options.rules.quality);
   ReconnectRules rules = options.rules;
   rules.require_improvement = false;
 
-  std::vector<std::pair<double, Index>> worst;
-  double worst_quality = kInfinity;
-  for (Index t = 0; t < mesh.NumTetSlots(); ++t) {
-    if (!mesh.IsLive(t)) continue;
-    const double q = TetQualityOf(mesh, quality, t);
-    worst_quality = std::min(worst_quality, q);
-    worst.emplace_back(q, t);
-  }
+  const double worst_quality = cache.Min();
   summary.worst_before = summary.worst_after = worst_quality;
-  std::erase_if(worst, [&](const auto& e) { return !(e.first < worst_quality + options.window); });
+  std::vector<std::pair<double, Index>> worst;
+  for (Index t = 0; t < mesh.NumTetSlots(); ++t)  // a dead slot's +infinity is never below
+    if (cache[t] < worst_quality + options.window) worst.emplace_back(cache[t], t);
   std::sort(worst.begin(), worst.end());
   if (static_cast<int>(worst.size()) > options.max_tets) worst.resize(std::max(options.max_tets, 0));
   std::vector<Tet> tried;
   for (const auto& [q, t] : worst) tried.push_back(mesh.TetVertices(t));
 
-  PlanScorer scorer(mesh, context, options);
+  PlanScorer scorer(mesh, context, cache, options);
+  std::vector<Index> star;
   std::vector<Move> moves, best_moves;
   for (std::size_t i = 0; i < worst.size(); ++i) {
     if (options.stop != nullptr && options.stop->ShouldStop()) break;
@@ -191,6 +191,9 @@ LookaheadSummary LookaheadPass(TetMesh& mesh, SwapContext& context, const Lookah
     std::array<Index, kMaxNewTets> ids;
     if (ApplyReconnection(mesh, context, best, ids.data()) != ReconnectResult::kApplied) continue;
     for (const Move& m : best_moves) mesh.SetPoint(m.v, m.x);
+    cache.Refresh(std::span<const Index>(best.old_tets.data(), best.num_old));
+    cache.Refresh(std::span<const Index>(ids.data(), best.num_new));
+    for (const Move& m : best_moves) cache.RefreshStar(m.v, star);
     context.Spend(best_volume);
     ++summary.applied;
     summary.moves += static_cast<std::int64_t>(best_moves.size());
@@ -201,9 +204,7 @@ LookaheadSummary LookaheadPass(TetMesh& mesh, SwapContext& context, const Lookah
     }
   }
   summary.smoothing_calls = scorer.calls();
-  summary.worst_after = kInfinity;
-  for (Index t = 0; t < mesh.NumTetSlots(); ++t)
-    if (mesh.IsLive(t)) summary.worst_after = std::min(summary.worst_after, TetQualityOf(mesh, quality, t));
+  summary.worst_after = cache.Min();
   return summary;
 }
 

@@ -20,6 +20,7 @@
 #include "mesh/core/run_limits.h"
 #include "mesh/core/tet_mesh.h"
 #include "mesh/reconnect/reconnection.h"
+#include "mesh/reconnect/tet_quality_cache.h"
 #include "mesh/smooth/boundary_slide.h"
 #include "mesh/smooth/smooth_options.h"
 #include "mesh/swap/swap_context.h"
@@ -51,6 +52,10 @@ struct LookaheadOptions {
   /// If set (not owned, one flag per vertex), the vertices of every applied
   /// plan's tets are flagged.
   std::vector<char>* touched_vertices = nullptr;
+  /// If set (not owned; built for this mesh with rules.quality), the pass
+  /// finds the worst tets in it and refreshes what it changes; if not set,
+  /// it evaluates every tet once into a cache of its own.
+  TetQualityCache* cache = nullptr;
   /// If set (not owned), polled before each tried tet.
   StopCheck* stop = nullptr;
 };

@@ -6,6 +6,7 @@
 #include <sstream>
 #include <string>
 #include <limits>
+#include <optional>
 #include <utility>
 
 #include "mesh/core/enum_names.h"
@@ -69,11 +70,12 @@ struct Standing {
   double deficit = 0.0;
 };
 
-Standing Measure(const TetMesh& mesh, const quality::TetQuality& quality, double threshold) {
+// The worst quality and the deficit, from the cache (a dead slot's
+// +infinity counts in neither).
+Standing Measure(const TetQualityCache& cache, double threshold) {
   Standing s;
-  for (Index t = 0; t < mesh.NumTetSlots(); ++t) {
-    if (!mesh.IsLive(t)) continue;
-    const double q = TetQualityOf(mesh, quality, t);
+  for (Index t = 0; t < cache.size(); ++t) {
+    const double q = cache[t];
     s.worst = std::min(s.worst, q);
     if (q < threshold) s.deficit += threshold - q;
   }
@@ -83,15 +85,22 @@ Standing Measure(const TetMesh& mesh, const quality::TetQuality& quality, double
 }  // namespace
 
 ScheduleSummary RunQualitySchedule(TetMesh& mesh, SwapContext& context, const ScheduleOptions& options) {
-  const auto start = std::chrono::steady_clock::now();
+  using Clock = std::chrono::steady_clock;
+  const auto start = Clock::now();
+  const auto since = [](Clock::time_point from) { return std::chrono::duration<double>(Clock::now() - from).count(); };
   ScheduleSummary summary;
   const quality::TetQuality& quality = options.reconnect.rules.quality;
   const double threshold = options.reconnect.threshold;
-  Standing standing = Measure(mesh, quality, threshold);
+  // Every stage reads qualities from here and refreshes what it changes:
+  // the whole-mesh scans of a round then read one double per tet.
+  std::optional<TetQualityCache> own_cache;
+  TetQualityCache& cache = options.cache != nullptr ? *options.cache : own_cache.emplace(mesh, quality);
+  Standing standing = Measure(cache, threshold);
   summary.worst_before = standing.worst;
   summary.deficit_before = standing.deficit;
   ReconnectOptions reconnect = options.reconnect;
   reconnect.stop = options.stop;
+  reconnect.cache = &cache;
   SmoothOptions smooth = options.smooth;
   smooth.stop = nullptr;  // polled here, between moves
   if (options.solver_max_iterations > 0) smooth.solver.max_iterations = options.solver_max_iterations;
@@ -131,23 +140,40 @@ ScheduleSummary RunQualitySchedule(TetMesh& mesh, SwapContext& context, const Sc
   double lookahead_found_nothing_at = -std::numeric_limits<double>::infinity();
   lookahead.smooth = smooth;
   lookahead.touched_vertices = &changed;
+  lookahead.cache = &cache;
   lookahead.stop = options.stop;
   const bool slide = options.boundary == BoundaryMode::kSlide;
   // The sliding freedom of each vertex (rebuilt every round), for the
   // focused smoothing and the lookahead.
   SlideConstraints constraints;
+  // The focused smoothing's incidence and boundary flags, rebuilt only
+  // after the connectivity changed (a reconnection or a lookahead applied).
+  SmoothTopology topology;
+  bool topology_current = false;
+  const auto connectivity_changed = [&] {
+    topology = SmoothTopology{};  // its memory is not held through the reconnections
+    topology_current = false;
+  };
   summary.termination = ScheduleTermination::kRoundsDone;
   for (int round = 0; round < options.max_rounds; ++round) {
     ScheduleRound r;
+    const auto round_start = Clock::now();
     reconnect.active_vertices = active;
     r.reconnect = ReconnectPass(mesh, context, reconnect);
+    r.reconnect_seconds = since(round_start);
     summary.reconnections += r.reconnect.Applied();
+    if (r.reconnect.Applied() > 0) connectivity_changed();
     if (r.reconnect.termination == ReconnectTermination::kStopped) {
       summary.termination = ScheduleTermination::kStopped;
     } else {
       // Focused smoothing: the vertices of the bad tets, worst tet first.
-      mesh.Compact();
-      const SmoothTopology topology = SmoothTopology::Build(mesh);
+      // Compacting keeps the incidence in slot order, as a fresh build
+      // after every round had it.
+      cache.Compact(mesh);
+      if (!topology_current) {
+        topology = SmoothTopology::Build(mesh);
+        topology_current = true;
+      }
       const auto smoother = MakeVertexSmoother(smooth, mesh, topology);
       if (slide) constraints = SlideConstraints::Build(mesh, context.facets(), context.rules().tolerance);
       BoundarySlider slider(smooth, mesh, topology, constraints, context.volume_budget(), context.volume_change());
@@ -156,17 +182,18 @@ ScheduleSummary RunQualitySchedule(TetMesh& mesh, SwapContext& context, const Sc
       // either, or the worst quality could fall: such a move is undone.
       const bool check_decision_measure =
           quality.is_custom() || quality.criterion() != smooth.spec.criterion || !smooth.spec.RequiresImprovement();
+      // The minimum over v's tets, from the cache.
       const auto local_min = [&](Index v) {
         double m = std::numeric_limits<double>::infinity();
-        for (const Index t : topology.incidence.Of(v)) m = std::min(m, TetQualityOf(mesh, quality, t));
+        for (const Index t : topology.incidence.Of(v)) m = std::min(m, cache[t]);
         return m;
       };
       const double focus = std::min(threshold + options.threshold_margin, r.reconnect.worst_after + window);
+      const auto smoothing_start = Clock::now();
       for (int sweep = 0; sweep < options.smoothing_sweeps; ++sweep) {
         std::fill(vertex_key.begin(), vertex_key.end(), std::numeric_limits<double>::infinity());
         for (Index t = 0; t < mesh.NumTetSlots(); ++t) {
-          if (!mesh.IsLive(t)) continue;
-          const double q = TetQualityOf(mesh, quality, t);
+          const double q = cache[t];  // the mesh is compact: every slot is live
           if (!(q < focus)) continue;
           for (const Index v : mesh.TetVertices(t)) vertex_key[v] = std::min(vertex_key[v], q);
         }
@@ -190,9 +217,11 @@ ScheduleSummary RunQualitySchedule(TetMesh& mesh, SwapContext& context, const Sc
           const double old_min = check_decision_measure ? local_min(v) : 0.0;
           const bool on_boundary = !topology.IsMovable(v);
           if ((on_boundary ? slider.Move(v) : smoother->Move(v)) != MoveResult::kApplied) continue;
+          cache.Refresh(topology.incidence.Of(v));
           if (check_decision_measure && !(local_min(v) >= old_min)) {
             if (on_boundary) slider.Undo(v, old_position);
             else mesh.SetPoint(v, old_position);
+            cache.Refresh(topology.incidence.Of(v));
             continue;
           }
           ++moved;
@@ -202,6 +231,7 @@ ScheduleSummary RunQualitySchedule(TetMesh& mesh, SwapContext& context, const Sc
         r.smoothing_moves += moved;
         if (moved == 0 || summary.termination == ScheduleTermination::kStopped) break;
       }
+      r.smoothing_seconds = since(smoothing_start);
       summary.smoothing_moves += r.smoothing_moves;
       if (slide) context.Spend(slider.volume_change() - context.volume_change());
       if (options.incremental) {
@@ -209,9 +239,10 @@ ScheduleSummary RunQualitySchedule(TetMesh& mesh, SwapContext& context, const Sc
         mark_active();
       }
     }
-    const Standing after = Measure(mesh, quality, threshold);
+    const Standing after = Measure(cache, threshold);
     r.worst = after.worst;
     r.deficit = after.deficit;
+    r.seconds = since(round_start);
     summary.rounds.push_back(r);
     if (summary.termination == ScheduleTermination::kStopped) break;
     const bool worst_stalled = after.worst - standing.worst < options.min_worst_gain;
@@ -230,18 +261,23 @@ ScheduleSummary RunQualitySchedule(TetMesh& mesh, SwapContext& context, const Sc
     if (lookahead.max_tets > 0 && standing.worst > lookahead_found_nothing_at) {
       lookahead.rules = reconnect.rules;
       lookahead.slide = slide ? &constraints : nullptr;
+      const auto lookahead_start = Clock::now();
       const LookaheadSummary l = LookaheadPass(mesh, context, lookahead);
+      summary.rounds.back().lookahead_seconds = since(lookahead_start);
+      summary.rounds.back().seconds = since(round_start);
       ++summary.lookahead_passes;
       summary.lookahead_smoothing_calls += l.smoothing_calls;
       summary.lookahead_applied += l.applied;
       if (l.applied == 0) lookahead_found_nothing_at = standing.worst;
       if (l.applied > 0) {
+        connectivity_changed();
         if (options.incremental) mark_active();
         else std::fill(changed.begin(), changed.end(), 0);
-        standing = Measure(mesh, quality, threshold);
+        standing = Measure(cache, threshold);
         summary.rounds.back().lookahead_applied = l.applied;
         summary.rounds.back().worst = standing.worst;
         summary.rounds.back().deficit = standing.deficit;
+        summary.rounds.back().seconds = since(round_start);  // measuring included
         continue;
       }
     }
@@ -262,16 +298,19 @@ ScheduleSummary RunQualitySchedule(TetMesh& mesh, SwapContext& context, const Sc
   // The same at the end, with one more reconnection pass.
   if (summary.termination != ScheduleTermination::kStopped && release_floor()) {
     ScheduleRound r;
+    const auto round_start = Clock::now();
     reconnect.active_vertices = active;
     r.reconnect = ReconnectPass(mesh, context, reconnect);
+    r.reconnect_seconds = since(round_start);
     summary.reconnections += r.reconnect.Applied();
-    const Standing after = Measure(mesh, quality, threshold);
+    const Standing after = Measure(cache, threshold);
     r.worst = after.worst;
     r.deficit = after.deficit;
+    r.seconds = since(round_start);
     standing = after;
     summary.rounds.push_back(r);
   }
-  mesh.Compact();
+  cache.Compact(mesh);
   summary.worst_after = standing.worst;
   summary.deficit_after = standing.deficit;
   summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

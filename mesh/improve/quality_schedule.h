@@ -81,6 +81,10 @@ struct ScheduleOptions {
   /// little for many smoothing calls, where a lookahead that pays makes a
   /// step at once; half of lookahead_tets keeps its cost down.
   int lookahead_round_tets = 12;
+  /// If set (not owned; built for this mesh with reconnect.rules.quality),
+  /// every stage reads the tets' qualities from it and keeps it valid, the
+  /// final compaction included; if not set, the schedule keeps its own.
+  TetQualityCache* cache = nullptr;
   /// If set (not owned), polled by both stages.
   StopCheck* stop = nullptr;
 };
@@ -103,6 +107,10 @@ struct ScheduleRound {
   std::int64_t lookahead_applied = 0;  ///< reconnections of the round's lookahead pass, if it ran
   double worst = 0.0;    ///< minimum quality after the round and its lookahead (quality units)
   double deficit = 0.0;  ///< sum of (threshold - quality) over tets below the threshold, after
+  double reconnect_seconds = 0.0;  ///< wall time of the reconnection pass
+  double smoothing_seconds = 0.0;  ///< of the focused smoothing's sweeps (ranking included)
+  double lookahead_seconds = 0.0;  ///< of the lookahead pass, if it ran
+  double seconds = 0.0;            ///< of the whole round: those, compaction, topology, measuring
 };
 
 struct ScheduleSummary {

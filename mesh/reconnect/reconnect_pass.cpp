@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <functional>
 #include <limits>
+#include <optional>
 #include <queue>
 #include <utility>
 #include <vector>
@@ -29,27 +30,15 @@ bool FromString(std::string_view name, ReconnectTermination* termination) {
                          termination);
 }
 
-namespace {
-
-double MinQuality(const TetMesh& mesh, const quality::TetQuality& quality) {
-  double worst = std::numeric_limits<double>::infinity();
-  for (Index t = 0; t < mesh.NumTetSlots(); ++t) {
-    if (mesh.IsLive(t)) worst = std::min(worst, TetQualityOf(mesh, quality, t));
-  }
-  return worst;
-}
-
-}  // namespace
-
 ReconnectSummary ReconnectPass(TetMesh& mesh, SwapContext& context, const ReconnectOptions& options) {
   ReconnectSummary summary;
-  const quality::TetQuality& quality = options.rules.quality;
+  std::optional<TetQualityCache> own_cache;
+  TetQualityCache& cache = options.cache != nullptr ? *options.cache : own_cache.emplace(mesh, options.rules.quality);
   using Entry = std::pair<double, Index>;
   std::vector<Entry> heap;
   double worst = std::numeric_limits<double>::infinity();
   for (Index t = 0; t < mesh.NumTetSlots(); ++t) {
-    if (!mesh.IsLive(t)) continue;
-    const double q = TetQualityOf(mesh, quality, t);
+    const double q = cache[t];  // +infinity for a dead slot: never queued
     worst = std::min(worst, q);
     if (!(q < options.threshold)) continue;
     if (!options.active_vertices.empty()) {
@@ -79,7 +68,7 @@ ReconnectSummary ReconnectPass(TetMesh& mesh, SwapContext& context, const Reconn
     const auto [key, t] = queue.top();
     queue.pop();
     if (!mesh.IsLive(t)) continue;
-    const double q = TetQualityOf(mesh, quality, t);
+    const double q = cache[t];
     if (q != key) continue;  // the slot now holds another tet, queued on its own
     ++summary.tets_tried;
     bool found = false;
@@ -110,14 +99,16 @@ ReconnectSummary ReconnectPass(TetMesh& mesh, SwapContext& context, const Reconn
       ++summary.edge_removals;
       ++summary.edge_removals_by_size[best.size];
     }
+    cache.Refresh(std::span<const Index>(best.old_tets.data(), best.num_old));
+    cache.Refresh(std::span<const Index>(new_ids.data(), best.num_new));
     for (int i = 0; i < best.num_new; ++i) {
       if (options.touched_vertices != nullptr)
         for (const Index v : best.new_tets[i]) (*options.touched_vertices)[v] = 1;
-      const double qn = TetQualityOf(mesh, quality, new_ids[i]);
+      const double qn = cache[new_ids[i]];
       if (qn < options.threshold) queue.emplace(qn, new_ids[i]);
     }
   }
-  summary.worst_after = MinQuality(mesh, quality);
+  summary.worst_after = cache.Min();
   summary.volume_change = context.volume_change() - volume_start;
   return summary;
 }

@@ -14,6 +14,7 @@
 
 #include "mesh/core/run_limits.h"
 #include "mesh/reconnect/reconnection.h"
+#include "mesh/reconnect/tet_quality_cache.h"
 
 namespace tetopt {
 
@@ -38,6 +39,11 @@ struct ReconnectOptions {
   /// If set (not owned, one flag per vertex), the vertices of every new tet
   /// are flagged.
   std::vector<char>* touched_vertices = nullptr;
+  /// If set (not owned; built for this mesh with rules.quality), the pass
+  /// reads the tets' qualities from it and refreshes the slots it changes,
+  /// so a caller that runs many passes scans no tet twice. If not set, the
+  /// pass evaluates every tet once into a cache of its own.
+  TetQualityCache* cache = nullptr;
   /// If set (not owned), polled before each queued tet.
   StopCheck* stop = nullptr;
 };
