@@ -30,6 +30,21 @@ bool FromString(std::string_view name, ReconnectTermination* termination) {
                          termination);
 }
 
+namespace {
+
+// A cache hint for the tet planned next: the points of its vertices and
+// its face neighbours, the first things its plans read. A large mesh's
+// worst-first order jumps across memory; loading these while the current
+// tet is planned hides part of that.
+void PrefetchNeighbourhood(const TetMesh& mesh, Index t) {
+  if (!mesh.IsLive(t)) return;
+  for (const Index v : mesh.TetVertices(t)) __builtin_prefetch(mesh.Point(v).data());
+  for (int f = 0; f < 4; ++f)
+    if (!mesh.IsBoundaryFace(t, f)) mesh.PrefetchTet(FaceTet(mesh.Neighbor(t, f)));
+}
+
+}  // namespace
+
 ReconnectSummary ReconnectPass(TetMesh& mesh, SwapContext& context, const ReconnectOptions& options) {
   ReconnectSummary summary;
   std::optional<TetQualityCache> own_cache;
@@ -80,10 +95,14 @@ ReconnectSummary ReconnectPass(TetMesh& mesh, SwapContext& context, const Reconn
       }
     };
     const Tet v = mesh.TetVertices(t);
+    // The next tet's own entries first; by the time the edge removals are
+    // planned they are loaded, and its neighbourhood can follow.
+    if (!queue.empty()) mesh.PrefetchTet(queue.top().second);
     if (options.edge_removal) {
       for (const auto& e : kEdgeCorners)
         consider(PlanEdgeRemoval(mesh, context, options.rules, t, v[e[0]], v[e[1]], &plan));
     }
+    if (!queue.empty()) PrefetchNeighbourhood(mesh, queue.top().second);
     if (options.multi_face_removal) {
       for (int f = 0; f < 4; ++f) {
         if (!mesh.IsBoundaryFace(t, f)) consider(PlanMultiFaceRemoval(mesh, context, options.rules, t, f, &plan));
