@@ -14,7 +14,9 @@
 //   --swap insphere,minmax: swap faces with these criteria, in this order,
 //   before smoothing (issue 18 measures opt:maxmin-sine after both);
 //   solver options (opt): --max-iterations N, --improvement-tolerance X,
-//   --active-tolerance X, --acceptance-ratio X, --slopes analytic|forward_difference,
+//   --active-tolerance X, --kkt-tolerance X, --acceptance-ratio X,
+//   --step-search halving|parabolic,
+//   --slopes analytic|forward_difference,
 //   --method first_order|quasi_newton;
 //   (ceres): --sharpness P; visiting order: --order mesh|worst-first (the
 //   per-call timing always visits in mesh order); --threads N: the whole
@@ -122,6 +124,13 @@ int main(int argc, char** argv) {
       base.solver.max_iterations = std::atoi(argv[++i]);
     } else if (arg == "--improvement-tolerance" && has_value) {
       base.solver.improvement_tolerance = std::atof(argv[++i]);
+    } else if (arg == "--step-search" && has_value) {
+      if (!minimax::FromString(argv[++i], &base.solver.step_search)) {
+        std::fprintf(stderr, "bench_smooth: bad --step-search '%s'\n", argv[i]);
+        return 2;
+      }
+    } else if (arg == "--kkt-tolerance" && has_value) {
+      base.solver.kkt_tolerance = std::atof(argv[++i]);
     } else if (arg == "--acceptance-ratio" && has_value) {
       base.solver.acceptance_ratio = std::atof(argv[++i]);
     } else if (arg == "--active-tolerance" && has_value) {

@@ -43,6 +43,41 @@ inline bool FromString(std::string_view name, SlopeSource* s) {
   return false;
 }
 
+/// How the first-order mode shortens a trial step that gains less than
+/// Options::acceptance_ratio of its linear prediction.
+enum class StepSearch {
+  /// The paper's rule: halve while the half step gains more.
+  kHalving,
+  /// Fit a parabola to the gain along the direction and try its peak once;
+  /// keep the step when the peak lies beyond it (gain at least half the
+  /// prediction). Each search starts from the predicted step times twice
+  /// the fraction of the last prediction that was accepted (at most all of
+  /// it), since a patch's linear models overshoot by a similar factor from
+  /// one iteration to the next. Fewer trial points per iteration.
+  kParabolic,
+};
+
+/// Stable lower-case name, e.g. "parabolic".
+inline const char* ToString(StepSearch s) {
+  switch (s) {
+    case StepSearch::kHalving: return "halving";
+    case StepSearch::kParabolic: return "parabolic";
+  }
+  return "unknown";
+}
+
+/// Parses a name written by ToString. Returns false (and leaves *s alone)
+/// for any other string.
+inline bool FromString(std::string_view name, StepSearch* s) {
+  for (StepSearch candidate : {StepSearch::kHalving, StepSearch::kParabolic}) {
+    if (name == ToString(candidate)) {
+      *s = candidate;
+      return true;
+    }
+  }
+  return false;
+}
+
 /// The algorithm Solver<P> runs.
 enum class Method {
   /// The paper's first-order method: the direction is the min-norm point of
@@ -105,6 +140,9 @@ struct Options {
   double hull_tolerance = 1e-12;
   /// Source of the inactive slopes for the step prediction (first order only).
   SlopeSource slopes = SlopeSource::kAnalytic;
+  /// How a trial step that fails the acceptance test is shortened (first
+  /// order only); the paper halves.
+  StepSearch step_search = StepSearch::kHalving;
 
   // Quasi-Newton mode only (Method::kQuasiNewton). max_iterations,
   // improvement_tolerance, kkt_tolerance and min_step apply to it as well.

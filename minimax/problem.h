@@ -35,6 +35,14 @@ namespace tetopt::minimax {
 ///    trial step is treated like a failed step and halved; Values is never
 ///    called at a rejected point.
 ///
+///  - `bool EvaluateIfFeasible(const Vector& x, double* f, double* phi) const`:
+///    the feasibility test, Values and their minimum in one sweep. Returns
+///    false for a rejected x (then f and phi are unspecified); otherwise
+///    writes f like Values and *phi = min_i f_i, or NaN if a value is not
+///    finite. The solver then calls it at every point instead of IsFeasible,
+///    Values and its own loop over f: a problem that walks the same data for
+///    all three (a vertex patch walks its tets) saves two sweeps per trial.
+///
 /// None of the members may allocate if the solve is to be allocation-free.
 template <typename P>
 concept Problem = requires(const P& p, const Eigen::Matrix<double, P::kDim, 1>& x, double* f,
@@ -50,6 +58,13 @@ template <typename P>
 concept HasFeasibility = requires(const P& p, const Eigen::Matrix<double, P::kDim, 1>& x) {
   { p.IsFeasible(x) } -> std::convertible_to<bool>;
 };
+
+/// True when the problem supplies the fused evaluation.
+template <typename P>
+concept HasFusedEvaluation =
+    requires(const P& p, const Eigen::Matrix<double, P::kDim, 1>& x, double* f, double* phi) {
+      { p.EvaluateIfFeasible(x, f, phi) } -> std::convertible_to<bool>;
+    };
 
 /// The point type of problem P: a fixed-size column vector of length P::kDim.
 template <Problem P>

@@ -15,6 +15,11 @@
 //     without it the Maratos effect rejects full steps near the solution.
 //  4. B: damped BFGS (Powell) on s = x+ - x and the change of the gradient
 //     of the Lagrangian, y = sum l_i (g_i(x+) - g_i(x)).
+//  5. A refused full step (an infeasible point, or a non-finite value) means
+//     the QP model, which knows nothing of what refused it, overshot. That
+//     iteration is the paper's first-order one instead (FirstOrderStep):
+//     halving along the QP direction would end on the fence wherever the
+//     direction crosses it, not where the fence meets the ridge of pieces.
 // Every iteration computes all m gradients, once, at the new point.
 #pragma once
 
@@ -49,14 +54,9 @@ class QuasiNewton {
   Summary Solve(const P& problem, Vector& x, const Options& options) {
     Summary summary;
     const int m = problem.NumFunctions();
-    if constexpr (HasFeasibility<P>) {
-      if (!problem.IsFeasible(x)) return InfeasibleStart(summary);
-    }
     if (m < 1) return InfeasibleStart(summary);
     Reserve(m);
-    problem.Values(x, h_.data());
-    ++summary.function_evaluations;
-    double big_f = Negate(h_.data(), m);
+    double big_f = Evaluate(problem, x, h_.data(), m, summary);
     if (std::isnan(big_f)) return InfeasibleStart(summary);
     summary.initial_value = -big_f;
     bfgs_.Reset();
@@ -98,7 +98,7 @@ class QuasiNewton {
         summary.termination = Termination::kStepTooSmall;
         break;
       }
-      AdaptShift(alpha, (big_f - trial_f) / -level, d_norm);
+      if (!fell_back_) AdaptShift(alpha, (big_f - trial_f) / -level, d_norm);
       // trial_x_ and trial_h_ hold the accepted point.
       ComputeGradients(problem, trial_x_, m, new_gradients_.data(), summary);
       Vector y = Vector::Zero();
@@ -223,7 +223,13 @@ class QuasiNewton {
   /// h = -f at `point` into h; returns max h, or NaN when the point is
   /// infeasible or a value is not finite.
   double Evaluate(const P& problem, const Vector& point, double* h, int m, Summary& summary) {
-    if constexpr (HasFeasibility<P>) {
+    if constexpr (HasFusedEvaluation<P>) {
+      double phi;
+      if (!problem.EvaluateIfFeasible(point, h, &phi)) return std::numeric_limits<double>::quiet_NaN();
+      ++summary.function_evaluations;
+      for (int i = 0; i < m; ++i) h[i] = -h[i];
+      return -phi;  // NaN stays NaN
+    } else if constexpr (HasFeasibility<P>) {
       if (!problem.IsFeasible(point)) return std::numeric_limits<double>::quiet_NaN();
     }
     problem.Values(point, h);
@@ -238,9 +244,14 @@ class QuasiNewton {
                   const Options& options, double* trial_f, double* accepted_alpha,
                   Summary& summary) {
     *accepted_alpha = 1.0;
+    fell_back_ = false;
     const double big_f = *std::max_element(h_.begin(), h_.begin() + m);
     trial_x_ = x + d_;
     double f_trial = Evaluate(problem, trial_x_, trial_h_.data(), m, summary);
+    if (std::isnan(f_trial)) {
+      fell_back_ = true;
+      return FirstOrderStep(problem, x, big_f, m, options, trial_f, summary);
+    }
     if (f_trial <= big_f + options.armijo * level) {
       *trial_f = f_trial;
       return true;
@@ -273,6 +284,49 @@ class QuasiNewton {
     return false;
   }
 
+  /// The paper's first-order iteration, after a refused full QP step. The
+  /// direction is minus the min-norm point of the hull of the active
+  /// gradients (the QP with B = I and the active pieces only), which lowers
+  /// every active piece at a rate of at least its squared norm. The first
+  /// trial step ends where the first inactive piece's linear model meets the
+  /// active one, or, if none does, has the QP step's length; it is halved
+  /// until F falls by armijo times the linear prediction. On success the
+  /// point is in trial_x_, its h in trial_h_ and F there in *trial_f.
+  bool FirstOrderStep(const P& problem, const Vector& x, double big_f, int m, const Options& options,
+                      double* trial_f, Summary& summary) {
+    const double threshold = big_f - options.active_tolerance * std::max(1.0, std::abs(big_f));
+    int count = 0;
+    for (int i = 0; i < m; ++i) {
+      if (!(h_[i] >= threshold)) continue;
+      u_[count] = gradients_[i];  // the QP's metric data is not needed again this iteration
+      c_[count] = 0.0;
+      ++count;
+    }
+    qp_.Solve(u_.data(), c_.data(), count);
+    const Vector direction = qp_.Step();
+    double rate = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < count; ++k) rate = std::min(rate, -u_[k].dot(direction));
+    const double norm = direction.norm();
+    if (!(rate > 0.0) || !std::isfinite(norm)) return false;
+    double a = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < m; ++i) {
+      if (h_[i] >= threshold) continue;
+      const double slope = gradients_[i].dot(direction);
+      if (slope > -rate) a = std::min(a, (big_f - h_[i]) / (slope + rate));
+    }
+    if (!std::isfinite(a)) a = d_.norm() / norm;
+    const double min_a = options.min_step * std::max(1.0, x.norm()) / norm;
+    for (; a >= min_a; a *= 0.5) {
+      trial_x_ = x + a * direction;
+      const double f = Evaluate(problem, trial_x_, trial_h_.data(), m, summary);
+      if (f <= big_f - options.armijo * a * rate) {
+        *trial_f = f;
+        return true;
+      }
+    }
+    return false;
+  }
+
   std::vector<double> h_;        ///< h = -f at x.
   std::vector<double> trial_h_;  ///< h at trial_x_.
   std::vector<double> probe_h_;  ///< h at probe_x_ (the corrected step).
@@ -287,6 +341,7 @@ class QuasiNewton {
   Vector d_ = Vector::Zero();
   Vector bs_ = Vector::Zero();
   double shift_ = 0.0;  ///< Added to the diagonal of B in the QP (AdaptShift).
+  bool fell_back_ = false;  ///< The last LineSearch took a FirstOrderStep.
   Vector correction_ = Vector::Zero();
   Vector trial_x_ = Vector::Zero();
   Vector probe_x_ = Vector::Zero();

@@ -62,24 +62,24 @@ class Solver {
     if (options_.method == Method::kQuasiNewton) return quasi_newton_.Solve(problem, x, options_);
     Summary summary;
     const int m = problem.NumFunctions();
-    if constexpr (HasFeasibility<P>) {
-      if (!problem.IsFeasible(x)) return InfeasibleStart(summary);
-    }
     if (m < 1) return InfeasibleStart(summary);
     Reserve(m);
-    problem.Values(x, values_.data());
-    ++summary.function_evaluations;
-    double phi = Phi(values_.data(), m);
+    double phi = Evaluate(problem, x, values_.data(), m, summary);
     if (std::isnan(phi)) return InfeasibleStart(summary);
     summary.initial_value = phi;
 
     double last_unbounded = 0.0;  // Last step accepted without a predicted intersection.
+    // The parabolic search starts from the prediction times this: twice the
+    // fraction of the last prediction that was accepted, at most 1.
+    double trust = 1.0;
+    const bool parabolic = options_.step_search == StepSearch::kParabolic;
     for (;;) {
       if (summary.iterations >= options_.max_iterations) {
         summary.termination = Termination::kMaxIterations;
         break;
       }
-      const int active = Partition(m, phi + ValueTolerance(options_.active_tolerance, phi));
+      const double threshold = phi + ValueTolerance(options_.active_tolerance, phi);
+      const int active = Partition(m, threshold);
       const bool analytic = options_.slopes == SlopeSource::kAnalytic;
       const int wanted = analytic ? m : active;
       problem.Gradients(x, order_.data(), wanted, gradients_.data());
@@ -105,11 +105,13 @@ class Solver {
       }
 
       double step = analytic ? PredictFromGradients(d, rate, phi, active, m)
-                             : PredictFromDifferences(problem, x, d, rate, phi, active, m, summary);
+                             : PredictFromDifferences(problem, x, d, rate, phi, threshold, active, m, summary);
       // No predicted change of the active set: the linear model gives no
       // length scale, so start from the last step and let the search expand.
       const bool unbounded = !std::isfinite(step);
       if (unbounded) step = last_unbounded > 0.0 ? last_unbounded : options_.unbounded_step;
+      const double predicted = step;
+      if (parabolic && !unbounded) step *= trust;
       const double min_step = options_.min_step * std::max(1.0, x.norm()) / d_norm;
       double trial_phi = phi;
       if (!LineSearch(problem, x, d, rate, phi, min_step, m, unbounded, &step, &trial_phi,
@@ -122,6 +124,7 @@ class Solver {
       const double gain = trial_phi - phi;
       phi = trial_phi;
       if (unbounded) last_unbounded = step;
+      if (parabolic && !unbounded) trust = std::min(1.0, 2.0 * step / predicted);
       ++summary.iterations;
       if (gain < ValueTolerance(options_.improvement_tolerance, phi)) {
         summary.termination = Termination::kSmallImprovement;
@@ -204,37 +207,72 @@ class Solver {
   /// Slopes from one extra evaluation at x + h d, with |h d| about
   /// sqrt(eps) max(1, |x|), the usual balance of truncation and rounding.
   double PredictFromDifferences(const P& problem, const Vector& x, const Vector& d, double rate,
-                                double phi, int active, int m, Summary& summary) {
+                                double phi, double threshold, int active, int m, Summary& summary) {
     double nearest = std::numeric_limits<double>::infinity();
     if (active == m) return nearest;
     const double h =
         std::sqrt(std::numeric_limits<double>::epsilon()) * std::max(1.0, x.norm()) / d.norm();
     trial_x_ = x + h * d;
-    if constexpr (HasFeasibility<P>) {
-      if (!problem.IsFeasible(trial_x_)) return nearest;
+    double probe_phi;
+    if (!ValuesAt(problem, trial_x_, half_.data(), m, &probe_phi, summary)) return nearest;
+    // With the slope s_j = (half_j - f_j) / h, a_j = (f_j - phi) / (rate -
+    // s_j) = h (f_j - phi) / (h rate - (half_j - f_j)) over the positive
+    // denominators. The nearest is found by comparing the fractions, with a
+    // single division at the end, in index order (the inactive functions
+    // are those above the active threshold): this loop runs over every
+    // function at every iteration, and two divisions each, through order_,
+    // made it a sixth of a vertex patch's smoothing time.
+    // The paper's mode keeps its original arithmetic, bit for bit: tuned
+    // settings and published figures (the aggressive schedule's) rest on it.
+    if (options_.step_search == StepSearch::kHalving) {
+      for (int k = active; k < m; ++k) {
+        const int j = order_[k];
+        if (!std::isfinite(half_[j])) continue;
+        nearest = Intersection(j, (half_[j] - values_[j]) / h, rate, phi, nearest);
+      }
+      return nearest;
     }
-    problem.Values(trial_x_, half_.data());
-    ++summary.function_evaluations;
-    for (int k = active; k < m; ++k) {
-      const int j = order_[k];
-      if (!std::isfinite(half_[j])) continue;
-      nearest = Intersection(j, (half_[j] - values_[j]) / h, rate, phi, nearest);
+    const double h_rate = h * rate;
+    double best_num = std::numeric_limits<double>::infinity(), best_den = 1.0;
+    for (int j = 0; j < m; ++j) {
+      if (!(values_[j] > threshold)) continue;
+      const double den = h_rate - (half_[j] - values_[j]);
+      if (!(den > 0.0 && den < std::numeric_limits<double>::infinity())) continue;  // NaN too
+      const double num = values_[j] - phi;
+      if (num * best_den < best_num * den) {
+        best_num = num;
+        best_den = den;
+      }
     }
-    return nearest;
+    return best_num < std::numeric_limits<double>::infinity() ? h * best_num / best_den : nearest;
   }
 
-  /// Values at `point` into `f`; returns phi there, or NaN if the point is
-  /// infeasible or a value is not finite.
+  /// Values at `point` into `f` and their minimum into *phi (NaN if a value
+  /// is not finite); false if the point is rejected (f is then unspecified).
+  bool ValuesAt(const P& problem, const Vector& point, double* f, int m, double* phi,
+                Summary& summary) {
+    if constexpr (HasFusedEvaluation<P>) {
+      if (!problem.EvaluateIfFeasible(point, f, phi)) return false;
+    } else {
+      if constexpr (HasFeasibility<P>) {
+        if (!problem.IsFeasible(point)) return false;
+      }
+      problem.Values(point, f);
+      *phi = Phi(f, m);
+    }
+    ++summary.function_evaluations;
+    return true;
+  }
+
+  /// phi at `point`, with the values in `f`, or NaN if the point is
+  /// rejected or a value is not finite.
   double Evaluate(const P& problem, const Vector& point, double* f, int m, Summary& summary) {
-    if constexpr (HasFeasibility<P>) {
-      if (!problem.IsFeasible(point)) return std::numeric_limits<double>::quiet_NaN();
-    }
-    problem.Values(point, f);
-    ++summary.function_evaluations;
-    return Phi(f, m);
+    double phi;
+    return ValuesAt(problem, point, f, m, &phi, summary) ? phi : std::numeric_limits<double>::quiet_NaN();
   }
 
-  /// The paper's step acceptance, starting from *step. On success leaves the
+  /// The paper's step acceptance (or the parabolic variant, Options::
+  /// step_search), starting from *step. On success leaves the
   /// accepted point in trial_x_, its values in trial_, its phi in *trial_phi
   /// and the step multiplier in *step. Fails when the step would drop below
   /// min_step with no gain. With `expand` (no predicted change of the active
@@ -252,7 +290,19 @@ class Solver {
         if (expand) Expand(problem, x, d, phi, m, &a, &phi_a, summary);
         break;
       }
-      const double half = 0.5 * a;
+      // The paper halves. The parabolic search fits the active pieces along
+      // d as phi + rate s - k s^2 through the trial's gain, which peaks at
+      // a / (2 (1 - r)) for the gain ratio r: from r = 1/2 on that is at or
+      // beyond a, so a stands; below, the next probe is that peak, kept in
+      // [a / 10, a / 2] so that the search shrinks at least as fast as
+      // halving (a rejected point, which tells nothing of the curvature, is
+      // halved).
+      const double ratio = gain_a / (a * rate);
+      const bool parabolic = options_.step_search == StepSearch::kParabolic;
+      if (parabolic && gain_a > 0.0 && ratio >= 0.5) break;
+      const double half = parabolic && std::isfinite(gain_a)
+                              ? std::clamp(a / (2.0 * (1.0 - ratio)), 0.1 * a, 0.5 * a)
+                              : 0.5 * a;
       if (half < min_step) {
         if (gain_a > 0.0) break;
         return false;

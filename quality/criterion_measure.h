@@ -30,10 +30,48 @@ class CriterionMeasure {
     TetCriterionValuesAndGradients(criterion_, x, a, b, c, f, g);
   }
 
+  /// Calls visit(FixedCriterionMeasure<criterion()>{}) and returns its
+  /// result: a loop over many tets (VertexPatch's sweeps) chooses the
+  /// criterion once, and the compiler can inline its functor into the loop.
+  template <typename F>
+  decltype(auto) Visit(F&& visit) const;
+
  private:
   Criterion criterion_;
 };
 
+/// CriterionMeasure with the criterion fixed at compile time: the same
+/// functions, bit for bit.
+template <Criterion C>
+struct FixedCriterionMeasure {
+  static constexpr int kNumValues = NumFunctionsPerTet(C);
+
+  void Values(const Eigen::Vector3d& x, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+              const Eigen::Vector3d& c, double* f) const {
+    TetCriterionValues(C, x, a, b, c, f);
+  }
+
+  void ValuesAndGradients(const Eigen::Vector3d& x, const Eigen::Vector3d& a,
+                          const Eigen::Vector3d& b, const Eigen::Vector3d& c, double* f,
+                          Eigen::Vector3d* g) const {
+    TetCriterionValuesAndGradients(C, x, a, b, c, f, g);
+  }
+};
+
+template <typename F>
+decltype(auto) CriterionMeasure::Visit(F&& visit) const {
+  switch (criterion_) {
+    case Criterion::kMaxMinAngle: return visit(FixedCriterionMeasure<Criterion::kMaxMinAngle>{});
+    case Criterion::kMinMaxAngle: return visit(FixedCriterionMeasure<Criterion::kMinMaxAngle>{});
+    case Criterion::kMaxMinCosine: return visit(FixedCriterionMeasure<Criterion::kMaxMinCosine>{});
+    case Criterion::kMinMaxCosine: return visit(FixedCriterionMeasure<Criterion::kMinMaxCosine>{});
+    case Criterion::kMaxMinSine: return visit(FixedCriterionMeasure<Criterion::kMaxMinSine>{});
+    case Criterion::kMaxMinAspect: break;
+  }
+  return visit(FixedCriterionMeasure<Criterion::kMaxMinAspect>{});
+}
+
 static_assert(TetMeasure<CriterionMeasure>);
+static_assert(TetMeasure<FixedCriterionMeasure<Criterion::kMaxMinSine>>);
 
 }  // namespace tetopt::quality

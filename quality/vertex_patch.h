@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <limits>
 #include <span>
 #include <utility>
@@ -52,10 +53,12 @@ class VertexPatch {
 
   /// All functions at x, tet by tet: f[t * ValuesPerTet() + j].
   void Values(const Vector& x, double* f) const {
-    for (const OppositeFace& face : faces_) {
-      measure_.Values(x, face[0], face[1], face[2], f);
-      f += values_per_tet_;
-    }
+    WithMeasure([&](const auto& measure) {
+      for (const OppositeFace& face : faces_) {
+        measure.Values(x, face[0], face[1], face[2], f);
+        f += values_per_tet_;
+      }
+    });
   }
 
   /// Gradients of the requested functions only. Consecutive requests for
@@ -84,18 +87,55 @@ class VertexPatch {
     return true;
   }
 
+  /// IsFeasible, Values and their minimum in one walk over the tets (the
+  /// solver's fused evaluation): false as soon as a tet would have
+  /// non-positive volume at x (f is then partly written); otherwise every
+  /// f as Values writes them and *phi = their minimum, or NaN if one is not
+  /// finite.
+  bool EvaluateIfFeasible(const Vector& x, double* f, double* phi) const {
+    return WithMeasure([&](const auto& measure) {
+      double lowest = std::numeric_limits<double>::infinity();
+      bool finite = true;
+      for (const OppositeFace& face : faces_) {
+        if (orient_(x, face[0], face[1], face[2]) <= 0) return false;
+        measure.Values(x, face[0], face[1], face[2], f);
+        for (int j = 0; j < values_per_tet_; ++j) {
+          lowest = std::min(lowest, f[j]);
+          finite = finite && std::isfinite(f[j]);
+        }
+        f += values_per_tet_;
+      }
+      *phi = finite ? lowest : std::numeric_limits<double>::quiet_NaN();
+      return true;
+    });
+  }
+
   /// min over all functions at x (+infinity for an empty patch).
   double MinValue(const Vector& x) const {
     double result = std::numeric_limits<double>::infinity();
     double f[M::kNumValues];
-    for (const OppositeFace& face : faces_) {
-      measure_.Values(x, face[0], face[1], face[2], f);
-      result = std::min(result, *std::min_element(f, f + values_per_tet_));
-    }
+    WithMeasure([&](const auto& measure) {
+      for (const OppositeFace& face : faces_) {
+        measure.Values(x, face[0], face[1], face[2], f);
+        result = std::min(result, *std::min_element(f, f + values_per_tet_));
+      }
+    });
     return result;
   }
 
  private:
+  /// Runs sweep(measure) with the measure's compile-time form when it has
+  /// one (CriterionMeasure::Visit): the criterion is then chosen once per
+  /// sweep instead of once per tet.
+  template <typename F>
+  decltype(auto) WithMeasure(F&& sweep) const {
+    if constexpr (requires { measure_.Visit(sweep); }) {
+      return measure_.Visit(sweep);
+    } else {
+      return sweep(measure_);
+    }
+  }
+
   std::span<const OppositeFace> faces_;
   M measure_;
   O orient_;
@@ -108,5 +148,6 @@ using CriterionPatch = VertexPatch<CriterionMeasure, O>;
 
 static_assert(minimax::Problem<CriterionPatch<detail::OrientArchetype>>);
 static_assert(minimax::HasFeasibility<CriterionPatch<detail::OrientArchetype>>);
+static_assert(minimax::HasFusedEvaluation<CriterionPatch<detail::OrientArchetype>>);
 
 }  // namespace tetopt::quality

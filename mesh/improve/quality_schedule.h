@@ -32,8 +32,13 @@ bool FromString(std::string_view name, BoundaryMode* mode);
 struct ScheduleOptions {
   /// The reconnection pass; its threshold is the schedule's (quality units).
   ReconnectOptions reconnect;
-  /// The smoother of the focused smoothing (its passes and order are unused).
-  SmoothOptions smooth;
+  /// The smoother of the focused smoothing (its passes and order are unused),
+  /// with the solver settings the schedule was tuned with.
+  SmoothOptions smooth = [] {
+    SmoothOptions o;
+    o.solver = PaperStepSolverDefaults();
+    return o;
+  }();
   /// Boundary vertices fixed, or sliding (mesh/smooth/boundary_slide.h).
   BoundaryMode boundary = BoundaryMode::kFixed;
   /// Smoothing visits the vertices of tets below threshold + margin (quality units).

@@ -283,16 +283,54 @@ TEST_CASE("A feasibility callback keeps every trial point feasible", "[minimax][
       CHECK(problem.IsFeasible(x));
       CHECK(summary.final_value > summary.initial_value);
       CHECK(summary.final_value <= -1.25);
-      // The quasi-Newton mode's first steps jump to the fence from either
-      // start (B = I knows no length scale), and a refused point is a failed
-      // step for it too: it stops on the fence short of the optimum
-      // (measured: x = (1, 0.69), F = -1.48 from (-4, 2)). Only the
-      // guarantees above hold for it.
-      if (start[0] != -4.0 || method == Method::kQuasiNewton) continue;
+      // The quasi-Newton mode's first QP step (B = I knows no length scale)
+      // crosses the fence from either start; the refused point turns that
+      // iteration into a first-order one, which meets the ridge first from
+      // (-4, 2). (Halving along the QP direction instead stopped on the
+      // fence at x = (1, 0.69), F = -1.48.)
+      if (start[0] != -4.0) continue;
       // The constrained optimum: x = (1, 0.5), phi = -1.25.
       CHECK(x[0] == Approx(1.0).margin(kBlockedTolerance));
       CHECK(x[1] == Approx(0.5).margin(kBlockedTolerance));
       CHECK(summary.final_value == Approx(-1.25).margin(kBlockedTolerance));
+    }
+  }
+}
+
+/// Blocked with the fused evaluation: the solver must make the same moves.
+struct FusedBlocked : Blocked {
+  mutable int fused_calls = 0;
+  bool EvaluateIfFeasible(const Vector& x, double* f, double* phi) const {
+    ++fused_calls;
+    if (!IsFeasible(x)) return false;
+    Values(x, f);
+    *phi = std::min(f[0], f[1]);
+    return true;
+  }
+};
+static_assert(HasFusedEvaluation<FusedBlocked>);
+static_assert(!HasFusedEvaluation<Blocked>);
+
+TEST_CASE("The fused evaluation gives the same solve as IsFeasible and Values", "[minimax][solver]") {
+  for (const SlopeSource slopes : {SlopeSource::kAnalytic, SlopeSource::kForwardDifference}) {
+    for (const Eigen::Vector2d& start : {Eigen::Vector2d(-4.0, 2.0), Eigen::Vector2d(-1.0, 3.0)}) {
+      INFO(ToString(slopes) << " from (" << start[0] << ", " << start[1] << ")");
+      Options options;
+      options.slopes = slopes;
+      Blocked separate;
+      FusedBlocked fused;
+      Eigen::Vector2d x_separate = start, x_fused = start;
+      const Summary a = Maximize(separate, x_separate, options);
+      const Summary b = Maximize(fused, x_fused, options);
+      CHECK(x_fused == x_separate);
+      CHECK(b.final_value == a.final_value);
+      CHECK(b.iterations == a.iterations);
+      CHECK(b.function_evaluations == a.function_evaluations);
+      CHECK(b.termination == a.termination);
+      // Every point went through the fused call; Values only from inside it.
+      CHECK(fused.values_calls == b.function_evaluations);
+      CHECK(fused.fused_calls >= b.function_evaluations);
+      CHECK(fused.infeasible_calls == 0);
     }
   }
 }

@@ -21,6 +21,7 @@ using Orient = decltype(kOrient);
 
 static_assert(minimax::Problem<CriterionPatch<Orient>>);
 static_assert(minimax::HasFeasibility<CriterionPatch<Orient>>);
+static_assert(minimax::HasFusedEvaluation<CriterionPatch<Orient>>);
 
 /// A measure with a compile-time count: the signed volume and minus the
 /// squared distance from x to a.
@@ -118,6 +119,41 @@ TEST_CASE("patch: feasibility rejects non-positive incident tets", "[quality][pa
   // Outside the octahedron: that tet is inverted.
   CHECK_FALSE(patch.IsFeasible(Vector3d(0.6, 0.6, 0.0)));
   CHECK_FALSE(patch.IsFeasible(Vector3d(0.0, 0.0, -1.5)));
+}
+
+TEST_CASE("patch: the fused evaluation agrees with IsFeasible, Values and their minimum",
+          "[quality][patch]") {
+  const std::vector<OppositeFace> faces = test::OctahedronStar();
+  std::mt19937 rng(7);
+  for (const Criterion c : kAllCriteria) {
+    const CriterionPatch<Orient> patch(faces, CriterionMeasure(c), kOrient);
+    const int m = patch.NumFunctions();
+    int feasible = 0, infeasible = 0;
+    // Points inside and outside the octahedron |x|_1 < 1, and on a face.
+    std::vector<Vector3d> points;
+    for (int trial = 0; trial < 200; ++trial) points.push_back(0.8 * test::RandomPoint(rng));
+    points.push_back(Vector3d(0.5, 0.5, 0.0));
+    for (const Vector3d& x : points) {
+      double fused[48], separate[48], phi = 0.0;
+      const bool ok = patch.EvaluateIfFeasible(x, fused, &phi);
+      REQUIRE(ok == patch.IsFeasible(x));
+      if (!ok) {
+        ++infeasible;
+        continue;
+      }
+      ++feasible;
+      patch.Values(x, separate);
+      double lowest = separate[0];
+      for (int i = 0; i < m; ++i) {
+        REQUIRE(fused[i] == separate[i]);
+        lowest = std::min(lowest, separate[i]);
+      }
+      CHECK(phi == lowest);
+      CHECK(phi == patch.MinValue(x));
+    }
+    CHECK(feasible > 20);
+    CHECK(infeasible > 20);
+  }
 }
 
 TEST_CASE("patch: the symmetric center is a local optimum of the min angle",
