@@ -8,9 +8,11 @@
 #     skips it);
 #  4. fuzzes each reader for 60 s, two targets at a time (scripts/fuzz.sh;
 #     TETOPT_SKIP_FUZZ=1 skips it).
-# On a 2-core machine a clean clone with the packages already installed
-# took 1446 s (24.1 min) in all: Release build and 267 tests (45 s), the
-# sanitizer build with the fuzz targets and 266 tests (253 s), fuzzing 3 min.
+# On a fresh 2-core machine, installing every package, the whole run took
+# 2,599 s (43.3 min) at commit b74de15 (2026-12-23): the Release build
+# spanned 1,329 s (2,681 s of CPU, 680 of them in python/bind_minimax.cpp,
+# since cut to about 130), 414 tests 76 s, the sanitizer build 535 s and
+# its 406 tests 406 s, fuzzing 3 min.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 if [ "${TETOPT_SKIP_SETUP:-0}" != 1 ]; then bash scripts/setup.sh; fi
