@@ -184,9 +184,6 @@ ImproveSummary ImproveMesh(TetMesh& mesh, const ImproveOptions& options, const I
       ScheduleOptions schedule = options.schedule_options;
       schedule.stop = options.stop;
       schedule.smooth = smooth;
-      // The criterion, band and threads are the pipeline's; the solver's
-      // settings are the schedule's own, which its tuning rests on.
-      schedule.smooth.solver = options.schedule_options.smooth.solver;
       schedule.reconnect.rules.freeze_boundary = swap.freeze_boundary;
       SwapContext context(mesh, swap.coplanar, swap.volume_reference, swap.volume_change_so_far);
       context.set_locked_floor(swap.locked_floor);

@@ -32,13 +32,8 @@ bool FromString(std::string_view name, BoundaryMode* mode);
 struct ScheduleOptions {
   /// The reconnection pass; its threshold is the schedule's (quality units).
   ReconnectOptions reconnect;
-  /// The smoother of the focused smoothing (its passes and order are unused),
-  /// with the solver settings the schedule was tuned with.
-  SmoothOptions smooth = [] {
-    SmoothOptions o;
-    o.solver = PaperStepSolverDefaults();
-    return o;
-  }();
+  /// The smoother of the focused smoothing (its passes and order are unused).
+  SmoothOptions smooth;
   /// Boundary vertices fixed, or sliding (mesh/smooth/boundary_slide.h).
   BoundaryMode boundary = BoundaryMode::kFixed;
   /// Smoothing visits the vertices of tets below threshold + margin (quality units).

@@ -39,13 +39,11 @@ struct SmoothCeresOptions {
 ///  - forward-difference slopes replace the m inactive gradients per
 ///    iteration by one extra Values call;
 ///  - max_iterations 100 cuts the long tail of slowly converging patches;
-///    the next pass visits the vertex again anyway;
-///  - the parabolic step search, started from the share of the prediction
-///    the last iteration accepted, halves the trial points per call: the
-///    paper's halving spent up to 11 per iteration on slowly converging
-///    patches (issue 18);
-///  - kkt_tolerance 1e-4: the next pass moves the neighbours, so a tighter
-///    stationarity test only buys iterations.
+///    the next pass visits the vertex again anyway.
+/// The parabolic step search with kkt_tolerance 1e-4 halves the mean time
+/// per call (issue 18, docs/PERFORMANCE.md) but is not the default yet: on
+/// one rotated 9-digit copy of rand1 (the placement test, clang build) it
+/// left a largest angle 3.8 degrees above the unmoved mesh's.
 /// bench/bench_smooth, scripts/bench_patch_speed.py and docs/PERFORMANCE.md
 /// give the measurements.
 inline minimax::Options SmoothSolverDefaults() {
@@ -53,19 +51,6 @@ inline minimax::Options SmoothSolverDefaults() {
   o.active_tolerance = 1e-4;
   o.slopes = minimax::SlopeSource::kForwardDifference;
   o.max_iterations = 100;
-  o.step_search = minimax::StepSearch::kParabolic;
-  o.kkt_tolerance = 1e-4;
-  return o;
-}
-
-/// SmoothSolverDefaults with the paper's halving step search and the
-/// generic stationarity test: what the aggressive schedule's focused
-/// smoothing was tuned with (docs/RECONNECT.md), kept until it is tuned
-/// again.
-inline minimax::Options PaperStepSolverDefaults() {
-  minimax::Options o = SmoothSolverDefaults();
-  o.step_search = minimax::StepSearch::kHalving;
-  o.kkt_tolerance = minimax::Options{}.kkt_tolerance;
   return o;
 }
 
