@@ -10,28 +10,10 @@ Usage: scripts/placement_table.py [TETOPT]   (needs /usr/bin/python3 only)
 Every run: tetopt improve MESH -o OUT --swap insphere,minmax --smooth opt:maxmin-sine --passes 6 --json -"""
 import json, math, os, random, subprocess, sys, tempfile
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from medit_place import place  # noqa: E402
+
 tetopt = sys.argv[1] if len(sys.argv) > 1 else "build/apps/tetopt"
-
-
-def place(src, dst, rotation=None, shift=(0, 0, 0), scale=1.0, digits=17):
-    lines = open(src).read().split("\n")
-    out, j = [], 0
-    while j < len(lines):
-        out.append(lines[j])
-        if lines[j].strip() == "Vertices":
-            n = int(lines[j + 1])
-            out.append(lines[j + 1])
-            for k in range(n):
-                f = lines[j + 2 + k].split()
-                p = [float(x) for x in f[:3]]
-                if rotation:
-                    p = [sum(rotation[r][c] * p[c] for c in range(3)) for r in range(3)]
-                p = [p[i] * scale + shift[i] for i in range(3)]
-                out.append(" ".join("%.*g" % (digits, v) for v in p) + " " + " ".join(f[3:]))
-            j += 2 + n
-            continue
-        j += 1
-    open(dst, "w").write("\n".join(out))
 
 
 def random_rotation(rng):
@@ -64,8 +46,8 @@ with tempfile.TemporaryDirectory() as d:
             cases = {k[0]: [] for k in kinds}
             for _ in range(5):
                 rotation = random_rotation(rng)
-                cases["rot17"].append(dict(rotation=rotation, digits=17))
-                cases["rot9"].append(dict(rotation=rotation, digits=9))
+                cases["rot17"].append(dict(rotations=[rotation], digits=17))
+                cases["rot9"].append(dict(rotations=[rotation], digits=9))
             cases["tr17"].append(dict(shift=(1000, -2000, 500)))
             cases["tr9"].append(dict(shift=(1000, -2000, 500), digits=9))
             cases["sc17"].append(dict(scale=1e-3))

@@ -21,29 +21,15 @@ Hold the build lock around it: flock /tmp/tetopt-build.lock /usr/bin/python3 scr
 import argparse, csv, hashlib, json, math, os, statistics, subprocess, sys, tempfile, time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+from medit_place import place  # noqa: E402
 CASES = ["r1", "r1rot", "r2", "r2rot", "boiler", "tire", "wing"]
 
 
 def rotate(src, dst):
     """Rz(0.3), then Rx(0.7), every vertex of a Medit file, 17 digits."""
     cz, sz, cx, sx = math.cos(0.3), math.sin(0.3), math.cos(0.7), math.sin(0.7)
-    lines = open(src).read().split("\n")
-    out, j = [], 0
-    while j < len(lines):
-        out.append(lines[j])
-        if lines[j].strip() == "Vertices":
-            n = int(lines[j + 1])
-            out.append(lines[j + 1])
-            for k in range(n):
-                f = lines[j + 2 + k].split()
-                x, y, z = (float(v) for v in f[:3])
-                x, y = cz * x - sz * y, sz * x + cz * y
-                y, z = cx * y - sx * z, sx * y + cx * z
-                out.append(" ".join("%.17g" % v for v in (x, y, z)) + " " + " ".join(f[3:]))
-            j += 2 + n
-            continue
-        j += 1
-    open(dst, "w").write("\n".join(out))
+    place(src, dst, rotations=([[cz, -sz, 0], [sz, cz, 0], [0, 0, 1]], [[1, 0, 0], [0, cx, -sx], [0, sx, cx]]))
 
 
 def stellar():
