@@ -451,6 +451,14 @@ TEST_CASE("Termination and SlopeSource names round-trip", "[minimax][solver]") {
   Termination t = Termination::kStepTooSmall;
   CHECK_FALSE(FromString("kuhn-tucker", &t));
   CHECK(t == Termination::kStepTooSmall);
+  for (StepSearch s : {StepSearch::kHalving, StepSearch::kParabolic}) {
+    StepSearch parsed = StepSearch::kHalving;
+    CHECK(FromString(ToString(s), &parsed));
+    CHECK(parsed == s);
+  }
+  StepSearch search = StepSearch::kParabolic;
+  CHECK_FALSE(FromString("Parabolic", &search));
+  CHECK(search == StepSearch::kParabolic);
   for (SlopeSource s : {SlopeSource::kAnalytic, SlopeSource::kForwardDifference}) {
     SlopeSource parsed = SlopeSource::kAnalytic;
     CHECK(FromString(ToString(s), &parsed));
