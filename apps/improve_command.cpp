@@ -419,6 +419,14 @@ void AddImproveOptions(CLI::App* cmd, ImproveArgs* args) {
                   "Start of each opt:<criterion> solve: current (the paper) or laplacian (the "
                   "neighbours' mean when it is valid and raises the local minimum)")
       ->capture_default_str();
+  cmd->add_option("--opt-step-search", args->smoothing.opt_step_search,
+                  "Step search of each opt:<criterion> solve: halving (the paper) or parabolic (one probe at "
+                  "the parabola's peak; with --opt-kkt-tolerance 3e-4 about 2.2 times as fast, docs/PERFORMANCE.md)")
+      ->capture_default_str();
+  cmd->add_option("--opt-kkt-tolerance", args->smoothing.opt_kkt_tolerance,
+                  "Kuhn-Tucker stop of each opt:<criterion> solve: the min-norm direction's length relative to "
+                  "the largest active gradient's, in [0, 1)")
+      ->capture_default_str();
   cmd->add_option("--min-pass-improvement", args->smoothing.min_pass_improvement,
                   "Stop smoothing when a pass raises the criterion's minimum by less than this "
                   "(criterion units, radians for angles; default: never)");

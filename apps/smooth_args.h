@@ -25,6 +25,8 @@ struct SmoothArgs {
   std::string focus_below;  ///< --focus-below: empty (every vertex), one value, or one per stage ("inf": every vertex)
   std::string order = ToString(SmoothOptions{}.order);
   std::string opt_start = ToString(SmoothOptions{}.opt_start);
+  std::string opt_step_search = minimax::ToString(SmoothOptions{}.solver.step_search);
+  double opt_kkt_tolerance = SmoothOptions{}.solver.kkt_tolerance;
   double min_pass_improvement = SmoothOptions{}.min_pass_improvement;
   double sharpness = SmoothCeresOptions{}.sharpness;
 };
@@ -91,6 +93,11 @@ std::vector<Options> ParseSmoothStages(const SmoothArgs& a, int threads, const s
       throw Error("unknown order '" + a.order + "' in --order (mesh, worst-first)");
     if (!FromString(a.opt_start, &o.opt_start))
       throw Error("unknown start '" + a.opt_start + "' in --opt-start (current, laplacian)");
+    if (!minimax::FromString(a.opt_step_search, &o.solver.step_search))
+      throw Error("unknown step search '" + a.opt_step_search + "' in --opt-step-search (halving, parabolic)");
+    if (!(a.opt_kkt_tolerance >= 0.0 && a.opt_kkt_tolerance < 1.0))
+      throw Error("--opt-kkt-tolerance must be in [0, 1)");
+    o.solver.kkt_tolerance = a.opt_kkt_tolerance;
     o.passes = ParsePasses(passes[k]);
     o.focus_below = ParseFocus(focus[k], "--focus-below");
     o.min_pass_improvement = a.min_pass_improvement;

@@ -63,7 +63,11 @@ Json ReportJson(const Options& options, const Summary& s) {
   j["spec"] = ToString(options.spec);
   j["passes_requested"] = options.passes;
   j["order"] = ToString(options.order);
-  if (options.spec.method == SmoothMethod::kOptimize) j["opt_start"] = ToString(options.opt_start);
+  if (options.spec.method == SmoothMethod::kOptimize) {
+    j["opt_start"] = ToString(options.opt_start);
+    j["opt_step_search"] = minimax::ToString(options.solver.step_search);
+    j["opt_kkt_tolerance"] = options.solver.kkt_tolerance;
+  }
   j["threads"] = options.threads;
   j["colours"] = s.colours;
   if (std::isfinite(options.min_pass_improvement))

@@ -35,6 +35,7 @@
 #include <Eigen/Core>
 
 #include "minimax/min_norm_hull.h"
+#include "minimax/nearest_intersection.h"
 #include "minimax/options.h"
 #include "minimax/problem.h"
 #include "minimax/quasi_newton.h"
@@ -163,7 +164,7 @@ class Solver {
     values_.resize(m);
     trial_.resize(m);
     half_.resize(m);
-    order_.resize(m);
+    order_.resize(m + 1);
     gradients_.resize(m);
   }
 
@@ -171,14 +172,18 @@ class Solver {
   /// and the inactive ones after them, both ascending, so that a problem
   /// that shares work between neighbouring functions sees them together.
   /// Returns the number of active ones.
+  /// Without branches: each index is written at the next slot, which
+  /// advances only if the index belongs there (order_ has one spare slot).
   int Partition(int m, double threshold) {
     int count = 0;
     for (int i = 0; i < m; ++i) {
-      if (values_[i] <= threshold) order_[count++] = i;
+      order_[count] = i;
+      count += values_[i] <= threshold;
     }
     const int active = count;
     for (int i = 0; i < m; ++i) {
-      if (!(values_[i] <= threshold)) order_[count++] = i;
+      order_[count] = i;
+      count += !(values_[i] <= threshold);
     }
     return active;
   }
@@ -217,13 +222,11 @@ class Solver {
     if (!ValuesAt(problem, trial_x_, half_.data(), m, &probe_phi, summary)) return nearest;
     // With the slope s_j = (half_j - f_j) / h, a_j = (f_j - phi) / (rate -
     // s_j) = h (f_j - phi) / (h rate - (half_j - f_j)) over the positive
-    // denominators. The nearest is found by comparing the fractions, with a
-    // single division at the end, in index order (the inactive functions
-    // are those above the active threshold): this loop runs over every
-    // function at every iteration, and two divisions each, through order_,
-    // made it a sixth of a vertex patch's smoothing time.
-    // The paper's mode keeps its original arithmetic, bit for bit: tuned
-    // settings and published figures (the aggressive schedule's) rest on it.
+    // denominators. The parabolic search takes it in index order, without
+    // branches (NearestIntersectionRatio; the inactive functions are those
+    // above the active threshold). The paper's mode keeps its original
+    // arithmetic, bit for bit: tuned settings and published figures (the
+    // aggressive schedule's) rest on it.
     if (options_.step_search == StepSearch::kHalving) {
       for (int k = active; k < m; ++k) {
         const int j = order_[k];
@@ -232,19 +235,9 @@ class Solver {
       }
       return nearest;
     }
-    const double h_rate = h * rate;
-    double best_num = std::numeric_limits<double>::infinity(), best_den = 1.0;
-    for (int j = 0; j < m; ++j) {
-      if (!(values_[j] > threshold)) continue;
-      const double den = h_rate - (half_[j] - values_[j]);
-      if (!(den > 0.0 && den < std::numeric_limits<double>::infinity())) continue;  // NaN too
-      const double num = values_[j] - phi;
-      if (num * best_den < best_num * den) {
-        best_num = num;
-        best_den = den;
-      }
-    }
-    return best_num < std::numeric_limits<double>::infinity() ? h * best_num / best_den : nearest;
+    const double nearest_ratio =
+        NearestIntersectionRatio(values_.data(), half_.data(), m, threshold, h * rate, phi);
+    return nearest_ratio < std::numeric_limits<double>::infinity() ? h * nearest_ratio : nearest;
   }
 
   /// Values at `point` into `f` and their minimum into *phi (NaN if a value

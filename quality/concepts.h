@@ -7,6 +7,8 @@
 
 #include <Eigen/Core>
 
+#include "quality/face_frame.h"
+
 namespace tetopt::quality {
 
 /// A per-tet quality measure: a fixed number of functions of the free vertex
@@ -38,6 +40,16 @@ concept TetMeasure = requires(const M& m, const Eigen::Vector3d& p, double* f,
   requires M::kNumValues >= 1;
   m.Values(p, p, p, p, f);
   m.ValuesAndGradients(p, p, p, p, f, g);
+};
+
+/// Optional, for speed: a measure that also offers `void Values(x, a, b, c,
+/// const FaceFrame& frame, double* f) const`, the same values computed with
+/// the fixed face's quantities given (frame = MakeFaceFrame(a, b, c)). A
+/// patch built with frames calls it at every trial point.
+template <typename M>
+concept FramedTetMeasure = TetMeasure<M> && requires(const M& m, const Eigen::Vector3d& p,
+                                                     const FaceFrame& frame, double* f) {
+  m.Values(p, p, p, p, frame, f);
 };
 
 /// True when the measure chooses its number of functions at run time.

@@ -116,6 +116,19 @@ inline void TetCriterionValues(Criterion criterion, const Eigen::Vector3d& x,
   }
 }
 
+/// TetCriterionValues with the fixed face's quantities precomputed (frame =
+/// MakeFaceFrame(a, b, c)): the same values, bit for bit. The sine criterion
+/// reads the frame; the others do not need it.
+inline void TetCriterionValues(Criterion criterion, const Eigen::Vector3d& x,
+                               const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                               const Eigen::Vector3d& c, const FaceFrame& frame, double* f) {
+  if (criterion == Criterion::kMaxMinSine) {
+    DihedralSines(x, a, b, c, frame, f);
+  } else {
+    TetCriterionValues(criterion, x, a, b, c, f);
+  }
+}
+
 /// The criterion's functions for tet (x, a, b, c) and their gradients with
 /// respect to x: writes NumFunctionsPerTet(criterion) entries to f and g.
 inline void TetCriterionValuesAndGradients(Criterion criterion, const Eigen::Vector3d& x,

@@ -24,6 +24,12 @@ class CriterionMeasure {
     TetCriterionValues(criterion_, x, a, b, c, f);
   }
 
+  /// Values with the face's frame (see FramedTetMeasure).
+  void Values(const Eigen::Vector3d& x, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+              const Eigen::Vector3d& c, const FaceFrame& frame, double* f) const {
+    TetCriterionValues(criterion_, x, a, b, c, frame, f);
+  }
+
   void ValuesAndGradients(const Eigen::Vector3d& x, const Eigen::Vector3d& a,
                           const Eigen::Vector3d& b, const Eigen::Vector3d& c, double* f,
                           Eigen::Vector3d* g) const {
@@ -51,6 +57,11 @@ struct FixedCriterionMeasure {
     TetCriterionValues(C, x, a, b, c, f);
   }
 
+  void Values(const Eigen::Vector3d& x, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+              const Eigen::Vector3d& c, const FaceFrame& frame, double* f) const {
+    TetCriterionValues(C, x, a, b, c, frame, f);
+  }
+
   void ValuesAndGradients(const Eigen::Vector3d& x, const Eigen::Vector3d& a,
                           const Eigen::Vector3d& b, const Eigen::Vector3d& c, double* f,
                           Eigen::Vector3d* g) const {
@@ -71,7 +82,7 @@ decltype(auto) CriterionMeasure::Visit(F&& visit) const {
   return visit(FixedCriterionMeasure<Criterion::kMaxMinAspect>{});
 }
 
-static_assert(TetMeasure<CriterionMeasure>);
-static_assert(TetMeasure<FixedCriterionMeasure<Criterion::kMaxMinSine>>);
+static_assert(FramedTetMeasure<CriterionMeasure>);
+static_assert(FramedTetMeasure<FixedCriterionMeasure<Criterion::kMaxMinSine>>);
 
 }  // namespace tetopt::quality

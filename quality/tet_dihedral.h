@@ -30,6 +30,7 @@
 #include <Eigen/Geometry>
 
 #include "quality/atan2_upper.h"
+#include "quality/face_frame.h"
 #include "quality/tet_normals.h"
 
 namespace tetopt::quality {
@@ -121,19 +122,39 @@ inline void DihedralCosinesAndGradients(const Eigen::Vector3d& x, const Eigen::V
   });
 }
 
+/// The six dihedral sines, in edge order, with the fixed face's quantities
+/// precomputed (frame = MakeFaceFrame(a, b, c)). Unitless, in [0, 1]; 0 for
+/// a flat tet.
+[[gnu::always_inline]] inline void DihedralSines(const Eigen::Vector3d& x,
+                                                const Eigen::Vector3d& a,
+                                                const Eigen::Vector3d& b,
+                                                const Eigen::Vector3d& c,
+                                                const FaceFrame& frame, double* sines) {
+  const Eigen::Vector3d e0 = a - x, e1 = b - x, e2 = c - x;
+  const Eigen::Vector3d n1 = e2.cross(e1), n2 = e0.cross(e2), n3 = e1.cross(e0);
+  const double abs_vol6 = std::abs(e0.dot(frame.normal));
+  // The lengths of the edges at x and of the moving normals, two SIMD lanes
+  // at a time and kept in registers (an Eigen 6-array was spilled and
+  // reloaded across lanes, stalling on the store).
+  const Eigen::Array2d r01 = Eigen::Array2d(e0.squaredNorm(), e1.squaredNorm()).sqrt();
+  const Eigen::Array2d r2n = Eigen::Array2d(e2.squaredNorm(), n1.squaredNorm()).sqrt();
+  const Eigen::Array2d inv23 = Eigen::Array2d(n2.squaredNorm(), n3.squaredNorm()).sqrt().inverse();
+  // inv_norm[k] of face k = 0..3 (kTetEdgeFaces gives each edge's two faces).
+  const double inv_norm[4] = {frame.inv_norm, 1.0 / r2n[1], inv23[0], inv23[1]};
+  const double length[6] = {r01[0], r01[1], r2n[0],
+                            frame.length[0], frame.length[1], frame.length[2]};
+  detail::ForEachTetEdge([&](auto e) {
+    constexpr int kK = kTetEdgeFaces[e][0];
+    constexpr int kL = kTetEdgeFaces[e][1];
+    sines[e] = abs_vol6 * length[e] * (inv_norm[kK] * inv_norm[kL]);
+  });
+}
+
 /// The six dihedral sines, in edge order. Unitless, in [0, 1]; 0 for a flat
 /// tet.
 inline void DihedralSines(const Eigen::Vector3d& x, const Eigen::Vector3d& a,
                           const Eigen::Vector3d& b, const Eigen::Vector3d& c, double* sines) {
-  const TetNormals t(x, a, b, c);
-  const TetUnitNormals u(t);
-  const Eigen::Array<double, 6, 1> length = detail::EdgeLengths(t);
-  const double abs_vol6 = std::abs(t.vol6);
-  detail::ForEachTetEdge([&](auto e) {
-    constexpr int kK = kTetEdgeFaces[e][0];
-    constexpr int kL = kTetEdgeFaces[e][1];
-    sines[e] = abs_vol6 * length[e] * (u.inv_norm[kK] * u.inv_norm[kL]);
-  });
+  DihedralSines(x, a, b, c, MakeFaceFrame(a, b, c), sines);
 }
 
 /// The six dihedral sines and their gradients with respect to x

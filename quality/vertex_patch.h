@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 #include <span>
+#include <type_traits>
 #include <utility>
 
 #include <Eigen/Core>
@@ -45,17 +46,29 @@ class VertexPatch {
       : faces_(faces), measure_(std::move(measure)), orient_(std::move(orient)),
         values_per_tet_(NumValuesOf(measure_)) {}
 
+  /// The same patch, faster to evaluate: frames[t] = MakeFaceFrame of
+  /// faces[t] (the caller computes them once per patch, and owns them as it
+  /// owns the faces). Measures that read frames (FramedTetMeasure) then get
+  /// them at every trial point; their values do not change.
+  VertexPatch(std::span<const OppositeFace> faces, std::span<const FaceFrame> frames, M measure,
+              O orient)
+      : VertexPatch(faces, std::move(measure), std::move(orient)) {
+    frames_ = frames;
+  }
+
   int NumTets() const { return static_cast<int>(faces_.size()); }
   int ValuesPerTet() const { return values_per_tet_; }
   int NumFunctions() const { return values_per_tet_ * NumTets(); }
   std::span<const OppositeFace> faces() const { return faces_; }
+  /// Empty when the patch was built without frames.
+  std::span<const FaceFrame> frames() const { return frames_; }
   const M& measure() const { return measure_; }
 
   /// All functions at x, tet by tet: f[t * ValuesPerTet() + j].
   void Values(const Vector& x, double* f) const {
     WithMeasure([&](const auto& measure) {
-      for (const OppositeFace& face : faces_) {
-        measure.Values(x, face[0], face[1], face[2], f);
+      for (int t = 0; t < NumTets(); ++t) {
+        TetValues(measure, t, x, f);
         f += values_per_tet_;
       }
     });
@@ -96,14 +109,19 @@ class VertexPatch {
     return WithMeasure([&](const auto& measure) {
       double lowest = std::numeric_limits<double>::infinity();
       bool finite = true;
-      for (const OppositeFace& face : faces_) {
+      // A compile-time count of values per tet unrolls the minimum.
+      using Measure = std::decay_t<decltype(measure)>;
+      constexpr bool kFixedCount = !HasRuntimeNumValues<Measure>;
+      const int n = kFixedCount ? Measure::kNumValues : values_per_tet_;
+      for (int t = 0; t < NumTets(); ++t) {
+        const OppositeFace& face = faces_[t];
         if (orient_(x, face[0], face[1], face[2]) <= 0) return false;
-        measure.Values(x, face[0], face[1], face[2], f);
-        for (int j = 0; j < values_per_tet_; ++j) {
+        TetValues(measure, t, x, f);
+        for (int j = 0; j < n; ++j) {
           lowest = std::min(lowest, f[j]);
-          finite = finite && std::isfinite(f[j]);
+          finite &= std::isfinite(f[j]);
         }
-        f += values_per_tet_;
+        f += n;
       }
       *phi = finite ? lowest : std::numeric_limits<double>::quiet_NaN();
       return true;
@@ -115,8 +133,8 @@ class VertexPatch {
     double result = std::numeric_limits<double>::infinity();
     double f[M::kNumValues];
     WithMeasure([&](const auto& measure) {
-      for (const OppositeFace& face : faces_) {
-        measure.Values(x, face[0], face[1], face[2], f);
+      for (int t = 0; t < NumTets(); ++t) {
+        TetValues(measure, t, x, f);
         result = std::min(result, *std::min_element(f, f + values_per_tet_));
       }
     });
@@ -124,6 +142,19 @@ class VertexPatch {
   }
 
  private:
+  /// The values of tet t at x, through its frame when there is one.
+  template <typename Measure>
+  void TetValues(const Measure& measure, int t, const Vector& x, double* f) const {
+    const OppositeFace& face = faces_[t];
+    if constexpr (FramedTetMeasure<Measure>) {
+      if (!frames_.empty()) {
+        measure.Values(x, face[0], face[1], face[2], frames_[t], f);
+        return;
+      }
+    }
+    measure.Values(x, face[0], face[1], face[2], f);
+  }
+
   /// Runs sweep(measure) with the measure's compile-time form when it has
   /// one (CriterionMeasure::Visit): the criterion is then chosen once per
   /// sweep instead of once per tet.
@@ -137,6 +168,7 @@ class VertexPatch {
   }
 
   std::span<const OppositeFace> faces_;
+  std::span<const FaceFrame> frames_;  ///< Empty, or one per face.
   M measure_;
   O orient_;
   int values_per_tet_;

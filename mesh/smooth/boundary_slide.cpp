@@ -126,10 +126,10 @@ MoveResult BoundarySlider::Move(Index v) {
   MoveResult result = MoveResult::kConstrained;
   if (constraints_.IsSlidable(v) && topology_.incidence.offsets[v + 1] > topology_.incidence.offsets[v]) {
     const auto cells = TetElement::Gather(gather_, mesh_, topology_.incidence, v);
-    SmoothPatch patch = TetElement::MakePatch(cells, spec_.criterion, orient_);
+    SmoothPatch patch = TetElement::MakePatch(gather_, cells, spec_.criterion, orient_);
     // As for interior vertices: the flatness margin only if v's tets meet it now.
     if (orient_.tolerance != 0.0 && !patch.IsFeasible(mesh_.Point(v)))
-      patch = TetElement::MakePatch(cells, spec_.criterion, SmoothOrient{0.0});
+      patch = TetElement::MakePatch(gather_, cells, spec_.criterion, SmoothOrient{0.0});
     const Eigen::Vector3d& d = constraints_.direction[v];
     if (constraints_.kind[v] == SlideKind::kSegment) {
       result = Slide<1>(v, patch, d, line_solver_);

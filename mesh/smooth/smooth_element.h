@@ -48,8 +48,11 @@ struct TetElement {
                                       const VertexIncidence& incidence, Index v) {
     return gather.Faces(mesh, incidence, v);
   }
-  static Patch MakePatch(std::span<const Cell> cells, Criterion criterion, SmoothOrient orient) {
-    return Patch(cells, quality::CriterionMeasure(criterion), orient);
+  /// The patch of the cells of the gather's last Gather call, with their
+  /// frames.
+  static Patch MakePatch(const VertexPatchGather& gather, std::span<const Cell> cells,
+                         Criterion criterion, SmoothOrient orient) {
+    return Patch(cells, gather.Frames(), quality::CriterionMeasure(criterion), orient);
   }
   static Index NumCellSlots(const Mesh& mesh) { return mesh.NumTetSlots(); }
   static bool IsLive(const Mesh& mesh, Index t) { return mesh.IsLive(t); }
@@ -81,7 +84,8 @@ struct HexElement {
                                       const VertexIncidence& incidence, Index v) {
     return gather.Hexes(mesh, incidence, v);
   }
-  static Patch MakePatch(std::span<const Cell> cells, Criterion criterion, SmoothOrient orient) {
+  static Patch MakePatch(const VertexPatchGather&, std::span<const Cell> cells, Criterion criterion,
+                         SmoothOrient orient) {
     return Patch(cells, orient, criterion);
   }
   /// Hex meshes have no dihedral angle band.

@@ -40,12 +40,13 @@ struct SmoothCeresOptions {
 ///    iteration by one extra Values call;
 ///  - max_iterations 100 cuts the long tail of slowly converging patches;
 ///    the next pass visits the vertex again anyway.
-/// The parabolic step search with kkt_tolerance 1e-4 halves the mean time
-/// per call (issue 18, docs/PERFORMANCE.md) but is not the default yet: on
-/// one rotated 9-digit copy of rand1 (the placement test, clang build) it
-/// left a largest angle 3.8 degrees above the unmoved mesh's.
-/// bench/bench_smooth, scripts/bench_patch_speed.py and docs/PERFORMANCE.md
-/// give the measurements.
+/// The parabolic step search with kkt_tolerance 3e-4 (--opt-step-search
+/// parabolic --opt-kkt-tolerance 3e-4) cuts the mean time per call 2.3-fold
+/// at the same quality (issue 18, docs/PERFORMANCE.md) but is not the
+/// default: on one rotated 9-digit copy of rand1 (the placement test, clang
+/// build, kkt 1e-4) it left a largest angle 3.8 degrees above the unmoved
+/// mesh's. bench/bench_smooth, scripts/bench_patch_speed.py and
+/// docs/PERFORMANCE.md give the measurements.
 inline minimax::Options SmoothSolverDefaults() {
   minimax::Options o;
   o.active_tolerance = 1e-4;

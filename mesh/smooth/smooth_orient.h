@@ -31,8 +31,10 @@ struct SmoothOrient {
   /// rounding bound, not the margin, decides).
   double tolerance = 0.0;
 
-  int operator()(const Eigen::Vector3d& x, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
-                 const Eigen::Vector3d& c) const {
+  // Inlined into the patch's sweeps (a call per tet and trial point cost a
+  // tenth of smoothing's time); the rare careful test stays out of line.
+  [[gnu::always_inline]] int operator()(const Eigen::Vector3d& x, const Eigen::Vector3d& a,
+                                        const Eigen::Vector3d& b, const Eigen::Vector3d& c) const {
     // Fast path for the usual tet, far from the rounding bound and from the
     // margin: the tet's longest edge is at most twice the longest edge at x,
     // so 6V > 8 tolerance Lx^3 (with slack) settles it for every order.
@@ -52,8 +54,8 @@ struct SmoothOrient {
   struct Determinant {
     Eigen::Vector3d u, v, w;
     double det, perm;
-    Determinant(const Eigen::Vector3d& x, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
-                const Eigen::Vector3d& c)
+    [[gnu::always_inline]] Determinant(const Eigen::Vector3d& x, const Eigen::Vector3d& a,
+                                       const Eigen::Vector3d& b, const Eigen::Vector3d& c)
         : u(a - x), v(b - x), w(c - x) {
       const double xy = u.x() * v.y(), yx = u.y() * v.x();
       const double yz = u.y() * v.z(), zy = u.z() * v.y();
@@ -68,7 +70,7 @@ struct SmoothOrient {
   /// The careful test. Optimizers end on the margin, so the determinant is
   /// computed from a canonical even permutation of the corners: the tet gets
   /// the same rounded value, and the same answer, whichever vertex moves.
-  int NearMargin(const Eigen::Vector3d& x, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+  [[gnu::noinline]] int NearMargin(const Eigen::Vector3d& x, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                  const Eigen::Vector3d& c) const {
     const Canonical t(x, a, b, c);
     const Determinant d(*t.p[0], *t.p[1], *t.p[2], *t.p[3]);

@@ -23,18 +23,26 @@ class VertexPatchGather {
  public:
   /// The faces opposite v of every tet incident to v, ordered so that
   /// (x, face[0], face[1], face[2]) is positive for x = Point(v) in a valid
-  /// mesh. The span views an internal buffer, valid until the next call.
+  /// mesh, and their frames (Frames()). The span views an internal buffer,
+  /// valid until the next call.
   std::span<const quality::OppositeFace> Faces(const TetMesh& mesh,
                                                const VertexIncidence& incidence, Index v) {
     const std::span<const Index> tets = incidence.Of(v);
     faces_.resize(tets.size());
+    frames_.resize(tets.size());
     for (std::size_t k = 0; k < tets.size(); ++k) {
       const Tet& tet = mesh.TetVertices(tets[k]);
       const int corner = CornerOf(tet, v);
-      for (int j = 0; j < 3; ++j) faces_[k][j] = mesh.Point(tet[kFaceCorners[corner][j]]);
+      quality::OppositeFace& face = faces_[k];
+      for (int j = 0; j < 3; ++j) face[j] = mesh.Point(tet[kFaceCorners[corner][j]]);
+      frames_[k] = quality::MakeFaceFrame(face[0], face[1], face[2]);
     }
     return faces_;
   }
+
+  /// frames[k] = quality::MakeFaceFrame of the k-th face of the last Faces
+  /// call, for a quality::VertexPatch built with frames.
+  std::span<const quality::FaceFrame> Frames() const { return frames_; }
 
   /// The hexes incident to v with the corner that holds v. The span views an
   /// internal buffer, valid until the next call.
@@ -90,6 +98,7 @@ class VertexPatchGather {
   }
 
   std::vector<quality::OppositeFace> faces_;
+  std::vector<quality::FaceFrame> frames_;
   std::vector<quality::HexAroundVertex> hexes_;
   std::vector<Index> neighbours_;
 };

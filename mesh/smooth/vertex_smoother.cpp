@@ -65,9 +65,9 @@ double BasicVertexSmoother<E>::LocalMinimum(Index v) {
 template <typename E>
 typename E::Patch BasicVertexSmoother<E>::PatchOf(Index v) {
   const auto cells = E::Gather(gather_, mesh_, topology_.incidence, v);
-  const Patch with_margin = E::MakePatch(cells, spec_.criterion, orient_);
+  const Patch with_margin = E::MakePatch(gather_, cells, spec_.criterion, orient_);
   if (orient_.tolerance == 0.0 || with_margin.IsFeasible(mesh_.Point(v))) return with_margin;
-  return E::MakePatch(cells, spec_.criterion, SmoothOrient{0.0});
+  return E::MakePatch(gather_, cells, spec_.criterion, SmoothOrient{0.0});
 }
 
 template <typename E>

@@ -58,6 +58,8 @@ TEST_CASE("improve --smooth writes the smoothing report and keeps stdout clean")
   CHECK(s["spec"] == "opt:maxmin-sine");
   CHECK(s["passes_requested"] == 3);
   CHECK(s["opt_start"] == "current");
+  CHECK(s["opt_step_search"] == "halving");
+  CHECK(s["opt_kkt_tolerance"] == 1e-9);
 
   const Run q = Tetopt("quality --json " + mesh);
   REQUIRE(q.status == 0);
@@ -131,6 +133,8 @@ TEST_CASE("improve --smooth rejects bad specs with a one-line error") {
   for (const char* bad : {"--smooth opt", "--smooth lap:maxmin-angle", "--smooth opt:bogus",
                           "--smooth opt:maxmin-sine --order sideways",
                           "--smooth opt:maxmin-sine --opt-start centroid",
+                          "--smooth opt:maxmin-sine --opt-step-search golden",
+                          "--smooth opt:maxmin-sine --opt-kkt-tolerance -1",
                           "--smooth opt:maxmin-sine --cycles 0",
                           "--smooth opt:maxmin-sine --passes -1",
                           "--smooth opt:maxmin-sine --threads -1"}) {
@@ -142,6 +146,28 @@ TEST_CASE("improve --smooth rejects bad specs with a one-line error") {
     CHECK(CountLines(r.err, "") == 1);
     CHECK_FALSE(fs::exists(out));
   }
+}
+
+TEST_CASE("improve --opt-step-search parabolic: recorded, valid, and as good as the paper's search") {
+  const fs::path dir = Scratch();
+  const std::string mesh = (dir / "r.mesh").string();
+  REQUIRE(Tetopt("generate rand1 --points 600 -o " + mesh).status == 0);
+  const std::string common = " --swap insphere,minmax --smooth opt:maxmin-sine --json -";
+  const Run paper = Tetopt("improve " + mesh + " -o " + (dir / "h.mesh").string() + common);
+  const Run fast = Tetopt("improve " + mesh + " -o " + (dir / "p.mesh").string() + common +
+                          " --opt-step-search parabolic --opt-kkt-tolerance 3e-4");
+  REQUIRE(paper.status == 0);
+  REQUIRE(fast.status == 0);
+  const Json h = Json::parse(paper.out), p = Json::parse(fast.out);
+  CHECK(p["smooth"]["opt_step_search"] == "parabolic");
+  CHECK(p["smooth"]["opt_kkt_tolerance"] == 3e-4);
+  CHECK(p["smooth"]["after"]["inverted"] == 0);
+  CHECK(p["after"]["min_dihedral"].get<double>() >= p["before"]["min_dihedral"].get<double>());
+  // Both searches climb to about the same local optima (measured on this
+  // mesh: within 0.1 degree); 1 degree leaves room for other compilers.
+  const double paper_min = h["after"]["min_dihedral"].get<double>();
+  CAPTURE(paper_min, p["after"]["min_dihedral"].get<double>());
+  CHECK(std::abs(p["after"]["min_dihedral"].get<double>() - paper_min) <= 1.0);
 }
 
 TEST_CASE("improve --threads 1, 2 and 3 write byte-identical meshes") {

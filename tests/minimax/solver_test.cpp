@@ -15,6 +15,7 @@
 
 #include "minimax/minimax_qp.h"
 #include "minimax/minimize_max.h"
+#include "minimax/nearest_intersection.h"
 #include "minimax/solver.h"
 #include "tests/minimax/classic_problems.h"
 
@@ -547,3 +548,39 @@ TEST_CASE("The direction QP of the quasi-Newton mode meets its optimality certif
 
 }  // namespace
 }  // namespace tetopt::minimax
+
+TEST_CASE("The branch-free nearest intersection equals a plain loop", "[minimax][solver]") {
+  // The plain definition: over the usable j, the smallest fraction.
+  const auto reference = [](const std::vector<double>& f, const std::vector<double>& probe,
+                            double threshold, double h_rate, double phi) {
+    double nearest = std::numeric_limits<double>::infinity();
+    for (std::size_t j = 0; j < f.size(); ++j) {
+      const double den = h_rate - (probe[j] - f[j]);
+      if (f[j] > threshold && den > 0.0 && std::isfinite(den))
+        nearest = std::min(nearest, (f[j] - phi) / den);
+    }
+    return nearest;
+  };
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const double specials[] = {std::numeric_limits<double>::quiet_NaN(),
+                             std::numeric_limits<double>::infinity(),
+                             -std::numeric_limits<double>::infinity(), 0.0};
+  int finite_answers = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    const int m = 1 + trial % 37;  // odd and even counts: the SIMD tail too
+    const double phi = unit(rng), threshold = phi + 1e-4, h_rate = 1e-8 * unit(rng);
+    std::vector<double> f(m), probe(m);
+    for (int j = 0; j < m; ++j) {
+      f[j] = phi + (unit(rng) < 0.2 ? 0.0 : unit(rng));
+      probe[j] = f[j] + 2e-8 * (unit(rng) - 0.5);
+      if (unit(rng) < 0.05) probe[j] = specials[rng() % 4];
+    }
+    const double got = tetopt::minimax::NearestIntersectionRatio(f.data(), probe.data(), m, threshold, h_rate, phi);
+    const double want = reference(f, probe, threshold, h_rate, phi);
+    CAPTURE(trial, m);
+    REQUIRE(got == want);
+    finite_answers += std::isfinite(want);
+  }
+  CHECK(finite_answers > 1000);
+}

@@ -156,6 +156,53 @@ TEST_CASE("patch: the fused evaluation agrees with IsFeasible, Values and their 
   }
 }
 
+TEST_CASE("patch: face frames change no value, bit for bit", "[quality][patch]") {
+  std::mt19937 rng(11);
+  // A star of random faces around the origin, moved far from it and scaled
+  // down, so that the frames' own rounding matters.
+  std::vector<OppositeFace> faces = test::OctahedronStar();
+  const Vector3d shift(1234.5, -678.25, 91.125);
+  for (OppositeFace& face : faces) {
+    for (Vector3d& p : face) p = 1e-3 * (p + 0.05 * test::RandomPoint(rng)) + shift;
+  }
+  std::vector<FaceFrame> frames;
+  for (const OppositeFace& face : faces) frames.push_back(MakeFaceFrame(face[0], face[1], face[2]));
+  for (const Criterion c : kAllCriteria) {
+    CAPTURE(ToString(c));
+    const CriterionPatch<Orient> plain(faces, CriterionMeasure(c), kOrient);
+    const CriterionPatch<Orient> framed(faces, frames, CriterionMeasure(c), kOrient);
+    REQUIRE(framed.frames().size() == faces.size());
+    const int m = plain.NumFunctions();
+    int feasible = 0;
+    for (int trial = 0; trial < 200; ++trial) {
+      const Vector3d x = shift + 1e-3 * 0.5 * test::RandomPoint(rng);
+      double a[48], b[48], phi_a = 0.0, phi_b = 0.0;
+      plain.Values(x, a);
+      framed.Values(x, b);
+      for (int i = 0; i < m; ++i) REQUIRE(a[i] == b[i]);
+      CHECK(plain.MinValue(x) == framed.MinValue(x));
+      const bool ok = plain.EvaluateIfFeasible(x, a, &phi_a);
+      REQUIRE(framed.EvaluateIfFeasible(x, b, &phi_b) == ok);
+      if (!ok) continue;
+      ++feasible;
+      CHECK(phi_a == phi_b);
+    }
+    CHECK(feasible > 20);
+  }
+  // The framed sines against the gradient functor's, which computes them
+  // from TetNormals, on random tets of every shape: the solver's values and
+  // its gradients' values must not differ by a rounding.
+  for (int trial = 0; trial < 1000; ++trial) {
+    const Vector3d x = test::RandomPoint(rng), a = test::RandomPoint(rng);
+    const Vector3d b = test::RandomPoint(rng), c = test::RandomPoint(rng);
+    double framed[6], reference[6];
+    Vector3d g[6];
+    DihedralSines(x, a, b, c, MakeFaceFrame(a, b, c), framed);
+    DihedralSinesAndGradients(x, a, b, c, reference, g);
+    for (int e = 0; e < 6; ++e) REQUIRE(framed[e] == reference[e]);
+  }
+}
+
 TEST_CASE("patch: the symmetric center is a local optimum of the min angle",
           "[quality][patch]") {
   const std::vector<OppositeFace> faces = test::OctahedronStar();
