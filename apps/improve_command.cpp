@@ -193,8 +193,8 @@ int ThreadCount(const ImproveArgs& a) { return a.threads > 0 ? a.threads : Defau
 std::vector<SmoothOptions> ParseSmoothArgs(const ImproveArgs& a) {
   // Always the coloured schedule, so that every thread count gives the same mesh.
   if (a.threads < 0) throw Error("--threads must be >= 0");
-  return ParseSmoothStages<SmoothOptions>(a.smoothing, ThreadCount(a),
-                                        "lap, smartlap:<criterion>, opt:<criterion>, ceres:<criterion>");
+  return ParseSmoothStages<SmoothOptions>(
+      a.smoothing, ThreadCount(a), "lap, smartlap:<criterion>, opt:<criterion>, ceres:<criterion>, global:<criterion>");
 }
 
 // The "limits" item of the JSON report: the limits, what stopped the run
@@ -402,7 +402,8 @@ void AddImproveOptions(CLI::App* cmd, ImproveArgs* args) {
                 "Hold near-coplanar boundary swaps to --volume-budget alone, even where the input's rounding "
                 "leaves the volume less certain than that");
   cmd->add_option("--smooth", args->smoothing.spec,
-                  "Smooth after swapping: lap, smartlap:<criterion>, opt:<criterion> or ceres:<criterion>; "
+                  "Smooth after swapping: lap, smartlap:<criterion>, opt:<criterion>, ceres:<criterion> or "
+                  "global:<criterion>; "
                   "criteria: maxmin-angle, minmax-angle, maxmin-cosine, minmax-cosine, maxmin-sine, maxmin-aspect; "
                   "hex meshes: maxmin-scaled-jacobian, maxmin-inverse-condition; several, comma-separated "
                   "(lap,opt:maxmin-sine), run as stages in order in one run; hex meshes without --smooth get "
@@ -426,6 +427,10 @@ void AddImproveOptions(CLI::App* cmd, ImproveArgs* args) {
   cmd->add_option("--opt-kkt-tolerance", args->smoothing.opt_kkt_tolerance,
                   "Kuhn-Tucker stop of each opt:<criterion> solve: the min-norm direction's length relative to "
                   "the largest active gradient's, in [0, 1)")
+      ->capture_default_str();
+  cmd->add_option("--global-power", args->smoothing.global_power,
+                  "Power p of global:<criterion>'s barrier, the sum over corners of (1 / mean ratio)^p, in "
+                  "[1, 64]; larger weighs the worst corners more")
       ->capture_default_str();
   cmd->add_option("--min-pass-improvement", args->smoothing.min_pass_improvement,
                   "Stop smoothing when a pass raises the criterion's minimum by less than this "

@@ -30,8 +30,9 @@ ImproveOutcome ImproveHexes(HexMesh& mesh, const ImproveArgs& a, StopCheck& stop
       a.smoothing.spec.empty()
           ? DefaultHexSmoothing(threads)
           : ParseSmoothStages<HexSmoothOptions>(a.smoothing, threads,
-                                                "lap, smartlap:<criterion>, opt:<criterion>, ceres:<criterion>; hex "
-                                                "criteria: maxmin-scaled-jacobian, maxmin-inverse-condition");
+                                                "lap, smartlap:<criterion>, opt:<criterion>, ceres:<criterion>, "
+                                                "global:<criterion>; hex criteria: maxmin-scaled-jacobian, "
+                                                "maxmin-inverse-condition");
   for (HexSmoothOptions& stage : stages) stage.stop = &stop;
   const std::string name = StagesName(stages);
   Json report;

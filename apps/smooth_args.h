@@ -27,6 +27,7 @@ struct SmoothArgs {
   std::string opt_start = ToString(SmoothOptions{}.opt_start);
   std::string opt_step_search = minimax::ToString(SmoothOptions{}.solver.step_search);
   double opt_kkt_tolerance = SmoothOptions{}.solver.kkt_tolerance;
+  double global_power = SmoothOptions{}.global.barrier_power;
   double min_pass_improvement = SmoothOptions{}.min_pass_improvement;
   double sharpness = SmoothCeresOptions{}.sharpness;
 };
@@ -98,6 +99,9 @@ std::vector<Options> ParseSmoothStages(const SmoothArgs& a, int threads, const s
     if (!(a.opt_kkt_tolerance >= 0.0 && a.opt_kkt_tolerance < 1.0))
       throw Error("--opt-kkt-tolerance must be in [0, 1)");
     o.solver.kkt_tolerance = a.opt_kkt_tolerance;
+    if (!(a.global_power >= 1.0 && a.global_power <= 64.0))
+      throw Error("--global-power must be in [1, 64]");
+    o.global.barrier_power = a.global_power;
     o.passes = ParsePasses(passes[k]);
     o.focus_below = ParseFocus(focus[k], "--focus-below");
     o.min_pass_improvement = a.min_pass_improvement;

@@ -68,6 +68,7 @@ Json ReportJson(const Options& options, const Summary& s) {
     j["opt_step_search"] = minimax::ToString(options.solver.step_search);
     j["opt_kkt_tolerance"] = options.solver.kkt_tolerance;
   }
+  if (options.spec.method == SmoothMethod::kGlobal) j["global_power"] = options.global.barrier_power;
   j["threads"] = options.threads;
   j["colours"] = s.colours;
   if (std::isfinite(options.min_pass_improvement))

@@ -1,5 +1,5 @@
 # Vertex smoothing: the element traits, the per-vertex smoothers, the
-# colouring and the schedule. smooth_ceres.cpp is the only file that
-# includes Ceres; the library is static, so consumers need Ceres as well
+# colouring, the schedule and global smoothing. smooth_ceres.cpp and
+# global_smooth.cpp are the only files that include Ceres; the library is static, so consumers need Ceres as well
 # (find_dependency in cmake/tetoptConfig.cmake.in).
 tetopt_mesh_layer(smooth PUBLIC tetopt_mesh_measure tetopt_mesh_core PRIVATE Ceres::ceres)

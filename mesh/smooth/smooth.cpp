@@ -6,10 +6,12 @@
 #include <limits>
 #include <memory>
 #include <string>
+#include <utility>
 
 #include "mesh/core/enum_names.h"
 #include "mesh/core/error.h"
 #include "mesh/core/parallel_for.h"
+#include "mesh/smooth/global_smooth.h"
 #include "mesh/smooth/smooth_schedule.h"
 #include "quality/criterion.h"
 
@@ -115,6 +117,54 @@ SmoothCounters Difference(const SmoothCounters& later, const SmoothCounters& ear
   return d;
 }
 
+/// The passes of global:<criterion>: each one Ceres solve over every free
+/// vertex (mesh/smooth/global_smooth.h), reported like a pass of moves: a
+/// call per interior vertex, accepted where the vertex moved.
+template <typename E>
+BasicSmoothSummary<E> GlobalPasses(typename E::Mesh& mesh, const BasicSmoothOptions<typename E::Criterion>& options,
+                                   const SmoothTopology& topology, BasicSmoothSummary<E> summary,
+                                   Clock::time_point start,
+                                   const std::function<void(const BasicSmoothPassStats<E>&)>& on_pass) {
+  double previous_minimum = summary.criterion_minimum_before;
+  summary.termination = SmoothTermination::kPassesDone;
+  std::vector<double> cell_quality;
+  for (int pass = 1; pass <= options.passes; ++pass) {
+    if (options.stop != nullptr && options.stop->ShouldStop()) {
+      summary.termination = SmoothTermination::kStopped;
+      break;
+    }
+    const Clock::time_point pass_start = Clock::now();
+    const GlobalPassResult g = GlobalSmoothPass(mesh, topology, options);
+    BasicSmoothPassStats<E> stats;
+    stats.seconds = SecondsSince(pass_start);
+    stats.pass = pass;
+    stats.counters.results[static_cast<int>(MoveResult::kApplied)] = g.moved;
+    stats.counters.results[static_cast<int>(MoveResult::kNoImprovement)] = summary.interior_vertices - g.moved;
+    stats.counters.solver_iterations = g.iterations;
+    stats.counters.function_evaluations = g.evaluations;
+    stats.counters.gradient_evaluations = g.evaluations;
+    stats.calls = stats.counters.Calls();
+    stats.accepted = stats.counters.Accepted();
+    stats.us_per_call = stats.calls > 0 ? 1e6 * stats.seconds / static_cast<double>(stats.calls) : 0.0;
+    stats.criterion_minimum =
+        MovableMinimum<E>(mesh, topology, options.spec.criterion, cell_quality, options.threads);
+    stats.quality = Report(mesh, options.threads);
+    summary.passes.push_back(stats);
+    summary.counters.Add(stats.counters);
+    if (on_pass) on_pass(stats);
+    const double gain = stats.criterion_minimum - previous_minimum;
+    previous_minimum = stats.criterion_minimum;
+    if (stats.accepted == 0 || gain < options.min_pass_improvement) {
+      summary.termination = SmoothTermination::kConverged;
+      break;
+    }
+  }
+  summary.criterion_minimum_after = previous_minimum;
+  summary.after = summary.passes.empty() ? summary.before : summary.passes.back().quality;
+  summary.seconds = SecondsSince(start);
+  return summary;
+}
+
 template <typename E>
 BasicSmoothSummary<E> SmoothCells(typename E::Mesh& mesh, const BasicSmoothOptions<typename E::Criterion>& options,
                                   const std::function<void(const BasicSmoothPassStats<E>&)>& on_pass) {
@@ -149,6 +199,7 @@ BasicSmoothSummary<E> SmoothCells(typename E::Mesh& mesh, const BasicSmoothOptio
     return summary;
   }
 
+  if (options.spec.method == SmoothMethod::kGlobal) return GlobalPasses<E>(mesh, options, topology, std::move(summary), start, on_pass);
   BasicSmoothSchedule<E> schedule(options, mesh, topology);
   double previous_minimum = summary.criterion_minimum_before;
   summary.termination = SmoothTermination::kPassesDone;

@@ -55,6 +55,26 @@ inline minimax::Options SmoothSolverDefaults() {
   return o;
 }
 
+/// Options of global smoothing (global:<criterion>, mesh/smooth/global_smooth.h).
+struct GlobalSmoothOptions {
+  /// p in the barrier sum over corners of (1 / mean ratio)^p; larger
+  /// weighs the worst corners more (1 is Mesquite's inverse mean ratio).
+  /// 8 measured best on rand2 among 1, 2, 4, 8, 16, 32 (docs/SMOOTHING.md).
+  double barrier_power = 8.0;
+  /// L-BFGS iterations per pass.
+  int max_iterations = 200;
+  /// Ceres function tolerance: stop when |delta F| / F falls below it.
+  double function_tolerance = 1e-10;
+  /// Ceres gradient tolerance on the max-norm of grad F (1 / length).
+  double gradient_tolerance = 1e-10;
+  /// Ceres parameter tolerance on the relative step length.
+  double parameter_tolerance = 1e-12;
+  /// Number of L-BFGS correction pairs kept.
+  int lbfgs_rank = 20;
+  /// Halvings of the step tried by the never-worse test before it is dropped.
+  int max_halvings = 12;
+};
+
 /// The dihedral angle band of a never-worse run (tets only), in degrees.
 /// When enabled, a move whose patch has every dihedral angle within
 /// [min_degrees, max_degrees] is refused (MoveResult::kOutsideBand) if it
@@ -113,6 +133,8 @@ struct BasicSmoothOptions {
   minimax::Options solver = SmoothSolverDefaults();
   /// Options of the Ceres baseline (ceres:<criterion>).
   SmoothCeresOptions ceres;
+  /// Options of global smoothing (global:<criterion>).
+  GlobalSmoothOptions global;
   /// If set (not owned), polled before each vertex move; when it says
   /// stop, the run ends as SmoothTermination::kStopped after the moves
   /// made so far (each move is atomic, so the mesh is valid).

@@ -10,6 +10,7 @@ const char* ToString(SmoothMethod method) {
     case SmoothMethod::kSmartLaplacian: return "smartlap";
     case SmoothMethod::kOptimize: return "opt";
     case SmoothMethod::kCeres: return "ceres";
+    case SmoothMethod::kGlobal: return "global";
   }
   return "unknown";
 }
@@ -17,7 +18,7 @@ const char* ToString(SmoothMethod method) {
 bool FromString(std::string_view name, SmoothMethod* method) {
   return FromStringAmong(name,
                          {SmoothMethod::kLaplacian, SmoothMethod::kSmartLaplacian, SmoothMethod::kOptimize,
-                          SmoothMethod::kCeres},
+                          SmoothMethod::kCeres, SmoothMethod::kGlobal},
                          method);
 }
 

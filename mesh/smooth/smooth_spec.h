@@ -21,9 +21,10 @@ enum class SmoothMethod {
   kSmartLaplacian,  ///< the same move, kept only if it raises the criterion's local minimum
   kOptimize,        ///< the active-set minimax solver on the vertex patch
   kCeres,           ///< the Ceres smooth-surrogate baseline on the same patch
+  kGlobal,          ///< every free vertex at once: a barrier by Ceres L-BFGS (mesh/smooth/global_smooth.h)
 };
 
-/// Stable name: "lap", "smartlap", "opt" or "ceres".
+/// Stable name: "lap", "smartlap", "opt", "ceres" or "global".
 const char* ToString(SmoothMethod method);
 /// Parses a name written by ToString; false (and *method unchanged) otherwise.
 bool FromString(std::string_view name, SmoothMethod* method);
@@ -62,7 +63,7 @@ using HexSmoothSpec = BasicSmoothSpec<quality::HexCriterion>;
 /// "lap" for plain Laplacian, otherwise "<method>:<criterion>", e.g.
 /// "opt:maxmin-sine".
 std::string ToString(const SmoothSpec& spec);
-/// Parses "lap", "smartlap:<c>", "opt:<c>" or "ceres:<c>" with c one of the
+/// Parses "lap", "smartlap:<c>", "opt:<c>", "ceres:<c>" or "global:<c>" with c one of the
 /// criterion names of quality/criterion.h. Returns false (and leaves *spec
 /// unchanged) for anything else, including "lap:<c>" and a missing criterion.
 bool FromString(std::string_view text, SmoothSpec* spec);

@@ -5,6 +5,8 @@
 #include <numeric>
 #include <span>
 
+#include "mesh/core/error.h"
+
 namespace tetopt {
 
 const char* ToString(MoveResult result) {
@@ -118,6 +120,9 @@ auto MakeSmoother(const Options& options, Mesh& mesh, const SmoothTopology& topo
       return MakeOptimizeSmoother(options, mesh, topology);
     case SmoothMethod::kCeres:
       return MakeCeresSmoother(options, mesh, topology);
+    case SmoothMethod::kGlobal:
+      throw Error("smoothing: " + ToString(options.spec) +
+                  " moves every vertex at once and has no per-vertex smoother");
   }
   return nullptr;
 }

@@ -135,6 +135,8 @@ TEST_CASE("improve --smooth rejects bad specs with a one-line error") {
                           "--smooth opt:maxmin-sine --opt-start centroid",
                           "--smooth opt:maxmin-sine --opt-step-search golden",
                           "--smooth opt:maxmin-sine --opt-kkt-tolerance -1",
+                          "--smooth global:maxmin-sine --global-power 0.5",
+                          "--smooth global",
                           "--smooth opt:maxmin-sine --cycles 0",
                           "--smooth opt:maxmin-sine --passes -1",
                           "--smooth opt:maxmin-sine --threads -1"}) {
@@ -168,6 +170,25 @@ TEST_CASE("improve --opt-step-search parabolic: recorded, valid, and as good as 
   const double paper_min = h["after"]["min_dihedral"].get<double>();
   CAPTURE(paper_min, p["after"]["min_dihedral"].get<double>());
   CHECK(std::abs(p["after"]["min_dihedral"].get<double>() - paper_min) <= 1.0);
+}
+
+TEST_CASE("improve --smooth global:<criterion>, alone and as a stage before opt") {
+  const fs::path dir = Scratch();
+  const std::string mesh = (dir / "r.mesh").string();
+  REQUIRE(Tetopt("generate rand1 --points 600 -o " + mesh).status == 0);
+  const Run r = Tetopt("improve " + mesh + " -o " + (dir / "g.mesh").string() +
+                       " --swap insphere,minmax --smooth global:maxmin-sine,opt:maxmin-sine --passes 3,6"
+                       " --global-power 4 --json -");
+  REQUIRE(r.status == 0);
+  const Json j = Json::parse(r.out);
+  const Json& stages = j["smooth"]["stages"];
+  REQUIRE(stages.size() == 2);
+  CHECK(stages[0]["spec"] == "global:maxmin-sine");
+  CHECK(stages[0]["global_power"] == 4.0);
+  CHECK(stages[0]["after"]["inverted"] == 0);
+  CHECK(stages[0]["criterion_minimum_after"].get<double>() >= stages[0]["criterion_minimum_before"].get<double>());
+  CHECK(j["after"]["min_dihedral"].get<double>() >= j["before"]["min_dihedral"].get<double>());
+  CHECK(j["after"]["max_dihedral"].get<double>() <= j["before"]["max_dihedral"].get<double>());
 }
 
 TEST_CASE("improve --threads 1, 2 and 3 write byte-identical meshes") {
