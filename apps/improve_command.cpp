@@ -448,8 +448,9 @@ void AddImproveOptions(CLI::App* cmd, ImproveArgs* args) {
                   "--swap insphere,minmax unless given")
       ->capture_default_str();
   cmd->add_option("--boundary", args->boundary,
-                  "fixed: boundary vertices never move; slide (with --preset aggressive): they move within "
-                  "their planar facets and along straight creases, corners never")
+                  "fixed: boundary vertices never move; slide (tets: with --preset aggressive; hexes: after "
+                  "every smoothing pass): they move within their planar facets and along straight creases, "
+                  "corners never")
       ->capture_default_str();
   cmd->add_option("--quality", args->quality,
                   "Criterion of the aggressive preset's reconnection decisions (a tet's quality is the "

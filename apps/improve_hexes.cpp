@@ -12,6 +12,7 @@
 #include "apps/smooth_report.h"
 #include "mesh/core/error.h"
 #include "mesh/core/parallel_for.h"
+#include "mesh/improve/quality_schedule.h"
 #include "mesh/measure/hex_quality_report.h"
 #include "mesh/smooth/default_hex_smoothing.h"
 #include "mesh/smooth/smooth.h"
@@ -33,7 +34,14 @@ ImproveOutcome ImproveHexes(HexMesh& mesh, const ImproveArgs& a, StopCheck& stop
                                                 "lap, smartlap:<criterion>, opt:<criterion>, ceres:<criterion>, "
                                                 "global:<criterion>; hex criteria: maxmin-scaled-jacobian, "
                                                 "maxmin-inverse-condition");
-  for (HexSmoothOptions& stage : stages) stage.stop = &stop;
+  BoundaryMode boundary_mode;
+  if (!FromString(a.boundary, &boundary_mode))
+    throw Error("unknown boundary mode '" + a.boundary + "' in --boundary (fixed, slide)");
+  for (HexSmoothOptions& stage : stages) {
+    stage.stop = &stop;
+    stage.slide_boundary = boundary_mode == BoundaryMode::kSlide;
+    stage.slide_tolerance = a.coplanar.tolerance;
+  }
   const std::string name = StagesName(stages);
   Json report;
   report["input"] = a.input;

@@ -70,6 +70,7 @@ Json ReportJson(const Options& options, const Summary& s) {
   }
   if (options.spec.method == SmoothMethod::kGlobal) j["global_power"] = options.global.barrier_power;
   j["threads"] = options.threads;
+  if (options.slide_boundary) j["slide_boundary"] = true;
   j["colours"] = s.colours;
   if (std::isfinite(options.min_pass_improvement))
     j["min_pass_improvement"] = options.min_pass_improvement;
@@ -91,6 +92,7 @@ Json ReportJson(const Options& options, const Summary& s) {
     pass["us_per_call"] = p.us_per_call;
     AddPassQuality(pass, p.quality);
     pass["criterion_minimum"] = p.criterion_minimum;
+    if (options.slide_boundary) pass["slid"] = p.slid;
     passes.push_back(std::move(pass));
   }
   j["passes"] = std::move(passes);

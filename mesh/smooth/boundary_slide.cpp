@@ -27,11 +27,6 @@ bool FromString(std::string_view name, SlideKind* kind) {
 
 SlideConstraints SlideConstraints::Build(const TetMesh& mesh, const BoundaryFacets& facets, double tolerance) {
   const Index n = mesh.NumVertices();
-  SlideConstraints c;
-  c.kind.assign(n, SlideKind::kInterior);
-  c.direction.assign(n, Eigen::Vector3d::Zero());
-  const std::vector<char> boundary = mesh.BoundaryVertexFlags();
-
   // Vertices of interfaces and region boundaries never slide.
   std::vector<char> hard(n, 0);
   for (const TaggedTriangle& t : mesh.Interfaces())
@@ -44,28 +39,46 @@ SlideConstraints SlideConstraints::Build(const TetMesh& mesh, const BoundaryFace
       for (const Index v : mesh.FaceVertices(t, f)) hard[v] = 1;
     }
   }
+  std::vector<BoundaryPolygon> polygons(mesh.NumBoundaryFaces());
+  for (Index b = 0; b < mesh.NumBoundaryFaces(); ++b) {
+    const FaceRef f = mesh.Boundary(b).face;
+    const Triangle tri = mesh.FaceVertices(FaceTet(f), FaceCorner(f));
+    polygons[b] = {{tri[0], tri[1], tri[2], kNoIndex}, 3, facets.FacetOf(b)};
+  }
+  std::vector<FacetPlane> planes(facets.NumFacets());
+  for (int k = 0; k < facets.NumFacets(); ++k) planes[k] = {facets.Normal(k), facets.IsPlanar(k)};
+  std::vector<Eigen::Vector3d> points(n);
+  for (Index v = 0; v < n; ++v) points[v] = mesh.Point(v);
+  return Classify(points, mesh.BoundaryVertexFlags(), hard, polygons, planes, tolerance);
+}
+
+SlideConstraints SlideConstraints::Classify(std::span<const Eigen::Vector3d> points, std::span<const char> boundary,
+                                            std::span<const char> hard, std::span<const BoundaryPolygon> polygons,
+                                            std::span<const FacetPlane> facets, double tolerance) {
+  const Index n = static_cast<Index>(points.size());
+  SlideConstraints c;
+  c.kind.assign(n, SlideKind::kInterior);
+  c.direction.assign(n, Eigen::Vector3d::Zero());
 
   // The facets around each vertex (two at most are told apart), and the
-  // boundary edges, each with the facet of one of its faces.
+  // boundary edges, each with the facet of one of its polygons.
   std::vector<std::array<int, 2>> around(n, {-1, -1});
   std::vector<char> many(n, 0);
   std::vector<std::tuple<Index, Index, int>> edges;
-  edges.reserve(3 * static_cast<std::size_t>(mesh.NumBoundaryFaces()));
-  for (Index b = 0; b < mesh.NumBoundaryFaces(); ++b) {
-    const int k = facets.FacetOf(b);
-    const FaceRef f = mesh.Boundary(b).face;
-    const Triangle tri = mesh.FaceVertices(FaceTet(f), FaceCorner(f));
-    for (int i = 0; i < 3; ++i) {
-      const Index v = tri[i];
+  edges.reserve(4 * polygons.size());
+  for (const BoundaryPolygon& poly : polygons) {
+    const int k = poly.facet;
+    for (int i = 0; i < poly.size; ++i) {
+      const Index v = poly.v[i];
       auto& a = around[v];
       if (a[0] == -1 || a[0] == k) a[0] = k;
       else if (a[1] == -1 || a[1] == k) a[1] = k;
       else many[v] = 1;
-      const Index w = tri[(i + 1) % 3];
+      const Index w = poly.v[(i + 1) % poly.size];
       edges.emplace_back(std::min(v, w), std::max(v, w), k);
     }
   }
-  // Crease edges: boundary edges whose two faces lie in different facets.
+  // Crease edges: boundary edges whose two polygons lie in different facets.
   std::sort(edges.begin(), edges.end());
   std::vector<int> creases(n, 0);
   std::vector<std::array<Index, 2>> ends(n, {kNoIndex, kNoIndex});
@@ -88,20 +101,20 @@ SlideConstraints SlideConstraints::Build(const TetMesh& mesh, const BoundaryFace
     const auto& a = around[v];
     if (hard[v] || many[v] || a[0] == -1) continue;
     if (a[1] == -1) {
-      if (facets.IsPlanar(a[0])) {
+      if (facets[a[0]].planar) {
         c.kind[v] = SlideKind::kFacet;
-        c.direction[v] = facets.Normal(a[0]);
+        c.direction[v] = facets[a[0]].normal;
       }
       continue;
     }
-    if (!facets.IsPlanar(a[0]) || !facets.IsPlanar(a[1]) || creases[v] != 2) continue;
-    const Eigen::Vector3d in = mesh.Point(v) - mesh.Point(ends[v][0]);
-    const Eigen::Vector3d out = mesh.Point(ends[v][1]) - mesh.Point(v);
+    if (!facets[a[0]].planar || !facets[a[1]].planar || creases[v] != 2) continue;
+    const Eigen::Vector3d in = points[v] - points[ends[v][0]];
+    const Eigen::Vector3d out = points[ends[v][1]] - points[v];
     const double angle = std::atan2(in.cross(out).norm(), in.dot(out));
     if (!(angle <= tolerance)) continue;
     // The crease's direction, from the facets: the same for every vertex
     // of the segment and in every round, whatever the neighbours' rounding.
-    const Eigen::Vector3d crease = facets.Normal(a[0]).cross(facets.Normal(a[1]));
+    const Eigen::Vector3d crease = facets[a[0]].normal.cross(facets[a[1]].normal);
     if (!(crease.norm() > 0.1)) continue;  // nearly parallel facets: no well-defined line
     c.kind[v] = SlideKind::kSegment;
     c.direction[v] = crease.normalized();
@@ -134,13 +147,7 @@ MoveResult BoundarySlider::Move(Index v) {
     if (constraints_.kind[v] == SlideKind::kSegment) {
       result = Slide<1>(v, patch, d, line_solver_);
     } else {
-      // Two unit vectors spanning the facet's plane.
-      const Eigen::Vector3d helper =
-          std::abs(d.x()) < 0.6 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
-      Eigen::Matrix<double, 3, 2> basis;
-      basis.col(0) = d.cross(helper).normalized();
-      basis.col(1) = d.cross(basis.col(0)).normalized();
-      result = Slide<2>(v, patch, basis, plane_solver_);
+      result = Slide<2>(v, patch, PlaneBasis(d), plane_solver_);
     }
   }
   ++counters_.results[static_cast<int>(result)];
@@ -151,19 +158,9 @@ template <int K>
 MoveResult BoundarySlider::Slide(Index v, const SmoothPatch& patch, const Eigen::Matrix<double, 3, K>& basis,
                                  minimax::Solver<minimax::AffineSubspace<SmoothPatch, K>>& solver) {
   const Eigen::Vector3d origin = mesh_.Point(v);
-  const minimax::AffineSubspace<SmoothPatch, K> subspace(patch, origin, basis, scratch_);
-  Eigen::Matrix<double, K, 1> u = Eigen::Matrix<double, K, 1>::Zero();
-  const minimax::Summary s = solver.Solve(subspace, u);
-  ++counters_.terminations[static_cast<int>(s.termination)];
-  counters_.solver_iterations += s.iterations;
-  counters_.function_evaluations += s.function_evaluations;
-  counters_.gradient_evaluations += s.gradient_evaluations;
-  const Eigen::Vector3d x = subspace.Point(u);
-  if (!x.allFinite()) return MoveResult::kNotFinite;
-  if (x == origin) return MoveResult::kNoImprovement;
-  if (!patch.IsFeasible(x)) return MoveResult::kWouldInvert;
-  if (!std::isfinite(s.final_value)) return MoveResult::kNotFinite;
-  if (!(s.final_value > s.initial_value)) return MoveResult::kNoImprovement;
+  Eigen::Vector3d x;
+  const MoveResult solved = SolveSlide(patch, origin, basis, solver, scratch_, counters_, &x);
+  if (solved != MoveResult::kApplied) return solved;
   if (band_.enabled && !TetElement::KeepsAngleBand(patch, origin, x, band_)) return MoveResult::kOutsideBand;
   // The facet is a plane only up to the input's rounding: moving along it
   // changes the domain's volume by about that much.

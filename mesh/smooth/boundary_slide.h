@@ -9,7 +9,10 @@
 // facet's own rounding allows, within a budget.
 #pragma once
 
+#include <array>
+#include <cmath>
 #include <cstdint>
+#include <span>
 #include <string_view>
 #include <vector>
 
@@ -34,6 +37,20 @@ enum class SlideKind : std::uint8_t {
 const char* ToString(SlideKind kind);
 bool FromString(std::string_view name, SlideKind* kind);
 
+/// A boundary polygon (a triangle or a quad, `size` corners in v) and the
+/// facet it belongs to, for SlideConstraints::Classify.
+struct BoundaryPolygon {
+  std::array<Index, 4> v{};
+  int size = 3;
+  int facet = -1;
+};
+
+/// What the classification needs of a facet.
+struct FacetPlane {
+  Eigen::Vector3d normal = Eigen::Vector3d::Zero();  ///< unit, outward
+  bool planar = false;
+};
+
 /// The sliding freedom of every vertex of a mesh, from its facets.
 struct SlideConstraints {
   std::vector<SlideKind> kind;
@@ -46,8 +63,49 @@ struct SlideConstraints {
   /// radians (the coplanar tolerance of the facets).
   static SlideConstraints Build(const TetMesh& mesh, const BoundaryFacets& facets, double tolerance);
 
+  /// The same classification from the boundary polygons of any mesh (tet
+  /// triangles or hex quads): `boundary` flags the boundary vertices and
+  /// `hard` those that never slide (interfaces, region boundaries).
+  static SlideConstraints Classify(std::span<const Eigen::Vector3d> points, std::span<const char> boundary,
+                                   std::span<const char> hard, std::span<const BoundaryPolygon> polygons,
+                                   std::span<const FacetPlane> facets, double tolerance);
+
   bool IsSlidable(Index v) const { return kind[v] == SlideKind::kFacet || kind[v] == SlideKind::kSegment; }
 };
+
+/// Two unit vectors spanning the plane with unit normal d.
+inline Eigen::Matrix<double, 3, 2> PlaneBasis(const Eigen::Vector3d& d) {
+  const Eigen::Vector3d helper = std::abs(d.x()) < 0.6 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+  Eigen::Matrix<double, 3, 2> basis;
+  basis.col(0) = d.cross(helper).normalized();
+  basis.col(1) = d.cross(basis.col(0)).normalized();
+  return basis;
+}
+
+/// The part of a slide that tets and hexes share: the patch's opt solve in
+/// the subspace origin + basis u, counted into `counters`, then the checks
+/// of every smoother (a finite, feasible, different point that strictly
+/// raises the local minimum). kApplied means that *x passed them; the
+/// caller adds its own checks and moves the vertex.
+template <typename Patch, int K>
+MoveResult SolveSlide(const Patch& patch, const Eigen::Vector3d& origin, const Eigen::Matrix<double, 3, K>& basis,
+                      minimax::Solver<minimax::AffineSubspace<Patch, K>>& solver,
+                      std::vector<Eigen::Vector3d>& scratch, SmoothCounters& counters, Eigen::Vector3d* x) {
+  const minimax::AffineSubspace<Patch, K> subspace(patch, origin, basis, scratch);
+  Eigen::Matrix<double, K, 1> u = Eigen::Matrix<double, K, 1>::Zero();
+  const minimax::Summary s = solver.Solve(subspace, u);
+  ++counters.terminations[static_cast<int>(s.termination)];
+  counters.solver_iterations += s.iterations;
+  counters.function_evaluations += s.function_evaluations;
+  counters.gradient_evaluations += s.gradient_evaluations;
+  *x = subspace.Point(u);
+  if (!x->allFinite()) return MoveResult::kNotFinite;
+  if (*x == origin) return MoveResult::kNoImprovement;
+  if (!patch.IsFeasible(*x)) return MoveResult::kWouldInvert;
+  if (!std::isfinite(s.final_value)) return MoveResult::kNotFinite;
+  if (!(s.final_value > s.initial_value)) return MoveResult::kNoImprovement;
+  return MoveResult::kApplied;
+}
 
 /// Slides boundary vertices of one mesh. Not thread-safe; after warm-up a
 /// move allocates nothing.

@@ -6,12 +6,14 @@
 #include <limits>
 #include <memory>
 #include <string>
+#include <type_traits>
 #include <utility>
 
 #include "mesh/core/enum_names.h"
 #include "mesh/core/error.h"
 #include "mesh/core/parallel_for.h"
 #include "mesh/smooth/global_smooth.h"
+#include "mesh/smooth/hex_boundary_slide.h"
 #include "mesh/smooth/smooth_schedule.h"
 #include "quality/criterion.h"
 
@@ -117,6 +119,17 @@ SmoothCounters Difference(const SmoothCounters& later, const SmoothCounters& ear
   return d;
 }
 
+/// One sliding pass over the slidable boundary vertices in index order;
+/// true if `stop` said stop. Counts the applied moves into *slid.
+bool SlidePass(HexBoundarySlider& slider, const SlideConstraints& constraints, StopCheck* stop, std::int64_t* slid) {
+  for (Index v = 0; v < static_cast<Index>(constraints.kind.size()); ++v) {
+    if (!constraints.IsSlidable(v)) continue;
+    if (stop != nullptr && stop->ShouldStop()) return true;
+    *slid += slider.Move(v) == MoveResult::kApplied;
+  }
+  return false;
+}
+
 /// The passes of global:<criterion>: each one Ceres solve over every free
 /// vertex (mesh/smooth/global_smooth.h), reported like a pass of moves: a
 /// call per interior vertex, accepted where the vertex moved.
@@ -201,6 +214,18 @@ BasicSmoothSummary<E> SmoothCells(typename E::Mesh& mesh, const BasicSmoothOptio
 
   if (options.spec.method == SmoothMethod::kGlobal) return GlobalPasses<E>(mesh, options, topology, std::move(summary), start, on_pass);
   BasicSmoothSchedule<E> schedule(options, mesh, topology);
+  // Hex boundary sliding: the facets and the budget are those of the start.
+  SlideConstraints slide_constraints;
+  std::unique_ptr<HexBoundarySlider> slider;
+  if constexpr (std::is_same_v<E, HexElement>) {
+    if (options.slide_boundary) {
+      double noise = 0.0;
+      slide_constraints = HexSlideConstraints(mesh, options.slide_tolerance, &noise);
+      // As for tets: 1e-12 of the volume, or the input's own rounding.
+      slider = std::make_unique<HexBoundarySlider>(options, mesh, topology, slide_constraints,
+                                                   std::max(1e-12 * std::abs(HexDomainVolume(mesh)), noise));
+    }
+  }
   double previous_minimum = summary.criterion_minimum_before;
   summary.termination = SmoothTermination::kPassesDone;
   const bool focused = options.focus_below < std::numeric_limits<double>::infinity();
@@ -214,8 +239,12 @@ BasicSmoothSummary<E> SmoothCells(typename E::Mesh& mesh, const BasicSmoothOptio
     const SmoothCounters earlier = schedule.counters();
     const Clock::time_point pass_start = Clock::now();
     // The focus changes from pass to pass, and so must its colouring.
-    const bool stopped = schedule.Pass(focused ? focus : order, options.order == SmoothOrder::kWorstFirst || focused,
-                                       options.stop);
+    bool stopped = schedule.Pass(focused ? focus : order, options.order == SmoothOrder::kWorstFirst || focused,
+                                 options.stop);
+    std::int64_t slid = 0;
+    if constexpr (std::is_same_v<E, HexElement>) {
+      if (slider && !stopped) stopped = SlidePass(*slider, slide_constraints, options.stop, &slid);
+    }
     BasicSmoothPassStats<E> stats;
     stats.seconds = SecondsSince(pass_start);
     stats.pass = pass;
@@ -223,6 +252,7 @@ BasicSmoothSummary<E> SmoothCells(typename E::Mesh& mesh, const BasicSmoothOptio
     stats.calls = stats.counters.Calls();
     stats.accepted = stats.counters.Accepted();
     stats.us_per_call = stats.calls > 0 ? 1e6 * stats.seconds / static_cast<double>(stats.calls) : 0.0;
+    stats.slid = slid;
     if (stopped) summary.termination = SmoothTermination::kStopped;
     if (stopped && stats.calls == 0) break;  // stopped before the pass began
     stats.criterion_minimum =
@@ -236,7 +266,7 @@ BasicSmoothSummary<E> SmoothCells(typename E::Mesh& mesh, const BasicSmoothOptio
     }
     const double gain = stats.criterion_minimum - previous_minimum;
     previous_minimum = stats.criterion_minimum;
-    if (stats.accepted == 0 || gain < options.min_pass_improvement) {
+    if ((stats.accepted == 0 && stats.slid == 0) || gain < options.min_pass_improvement) {
       summary.termination = SmoothTermination::kConverged;
       break;
     }

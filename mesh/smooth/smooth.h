@@ -51,6 +51,8 @@ struct BasicSmoothPassStats {
   /// criteria, minus the largest angle for minmax-angle, the scaled Jacobian
   /// for hexes).
   double criterion_minimum = 0.0;
+  /// Boundary vertices slid after the pass (hex meshes with slide_boundary).
+  std::int64_t slid = 0;
   SmoothCounters counters;      ///< this pass's outcomes and solver counts
   typename E::Report quality;   ///< the whole mesh after the pass
 };

@@ -135,6 +135,14 @@ struct BasicSmoothOptions {
   SmoothCeresOptions ceres;
   /// Options of global smoothing (global:<criterion>).
   GlobalSmoothOptions global;
+  /// Hex meshes: after each pass, boundary vertices slide within their
+  /// planar facets and along straight creases (mesh/smooth/hex_boundary_slide.h);
+  /// corners never move. Tet meshes slide in the aggressive schedule
+  /// (ImproveOptions) and ignore this.
+  bool slide_boundary = false;
+  /// Facet tolerance of sliding: radians between joined boundary faces, and
+  /// the relative flatness of a planar facet (the --coplanar-tolerance default).
+  double slide_tolerance = 1e-5;
   /// If set (not owned), polled before each vertex move; when it says
   /// stop, the run ends as SmoothTermination::kStopped after the moves
   /// made so far (each move is atomic, so the mesh is valid).

@@ -115,6 +115,25 @@ TEST_CASE("improve on a hex mesh stops at a time limit and on Ctrl-C") {
   CHECK(Json::parse(q2.out)["inverted"] == 0);
 }
 
+TEST_CASE("improve --boundary slide on a Gmsh hex mesh: boundary vertices slide, the worst hex rises") {
+  const std::string mesh = std::string(TETOPT_TEST_DATA) + "/box_hole_hex.msh";
+  const std::string fixed_out = (Scratch() / "fixed.vtu").string(), slid_out = (Scratch() / "slid.vtu").string();
+  const std::string common = " --smooth opt:maxmin-scaled-jacobian --passes 3 --threads 1 --json -";
+  const Run f = Tetopt("improve " + mesh + " -o " + fixed_out + common);
+  const Run s = Tetopt("improve " + mesh + " -o " + slid_out + common + " --boundary slide");
+  REQUIRE(f.status == 0);
+  REQUIRE(s.status == 0);
+  const Json fixed = Json::parse(f.out), slid = Json::parse(s.out);
+  CHECK(slid["smooth"]["slide_boundary"] == true);
+  long long moves = 0;
+  for (const Json& p : slid["smooth"]["passes"]) moves += p["slid"].get<long long>();
+  CHECK(moves > 100);
+  CHECK(slid["after"]["inverted"] == 0);
+  // Measured: 0.2981 with sliding, 0.2592 with a fixed boundary.
+  CHECK(slid["after"]["min_scaled_jacobian"].get<double>() > fixed["after"]["min_scaled_jacobian"].get<double>());
+  CHECK_FALSE(fixed["smooth"].contains("slide_boundary"));
+}
+
 TEST_CASE("hex command errors are one line with exit status 2") {
   const std::string grid = (Scratch() / "g.mesh").string();
   REQUIRE(Tetopt("generate hexgrid --n 3 --perturb 0.2 -o " + grid).status == 0);
@@ -124,6 +143,7 @@ TEST_CASE("hex command errors are one line with exit status 2") {
         "improve " + grid + " -o " + out + " --smooth opt:maxmin-scaled-jacobian --opt-start mean",
         "improve " + grid + " -o " + out + " --swap insphere",
         "improve " + grid + " -o " + out + " --smooth lap --cycles 2",
+        "improve " + grid + " -o " + out + " --smooth lap --boundary glide",
         "improve " + Bad("medit_hex_inverted.mesh") + " -o " + out + " --smooth lap",
         "improve " + Bad("medit_hexahedra.mesh") + " -o " + out + " --smooth lap",
         "quality " + grid + " --element tri",
