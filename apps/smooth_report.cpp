@@ -75,6 +75,7 @@ Json ReportJson(const Options& options, const Summary& s) {
   if (std::isfinite(options.min_pass_improvement))
     j["min_pass_improvement"] = options.min_pass_improvement;
   if (std::isfinite(options.focus_below)) j["focus_below"] = options.focus_below;
+  if (options.focus_worst > 0.0) j["focus_worst"] = options.focus_worst;
   j["termination"] = ToString(s.termination);
   j["interior_vertices"] = s.interior_vertices;
   j["seconds"] = s.seconds;

@@ -2,10 +2,12 @@
 // no --smooth is given. Laplacian smoothing fixes the distribution cheaply
 // but lowers the worst corners; the minimax smoother raises the worst but,
 // run on every vertex, spreads mediocre corners (docs/HEX.md has the
-// measurements). So: three Laplacian passes; six passes of the minimax
-// smoother (maxmin scaled Jacobian) on the vertices of the hexes still
-// below a scaled Jacobian of 0.3 only; then three smart Laplacian passes,
-// which take back Laplacian's gains wherever that lowers no local minimum.
+// measurements). So, five stages: five Laplacian passes; three passes of
+// the minimax smoother (maxmin scaled Jacobian, at most 15 iterations per
+// vertex) on the vertices of the hexes below 0.25; three smart Laplacian
+// passes, which take Laplacian moves wherever they lower no local minimum;
+// eight minimax passes on the worst 0.7 % of the hexes, whatever their
+// quality; three smart Laplacian passes again.
 #pragma once
 
 #include <vector>

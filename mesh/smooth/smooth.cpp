@@ -108,6 +108,20 @@ void SelectBelow(const typename E::Mesh& mesh, const SmoothTopology& topology, c
   }
 }
 
+/// The focus threshold of a pass: focus_below, or lower, just above the
+/// quality of the worst `worst` fraction of the movable cells (those with a
+/// finite quality in cell_quality). `scratch` is reused.
+double FocusThreshold(const std::vector<double>& cell_quality, double below, double worst, std::vector<double>& scratch) {
+  if (!(worst > 0.0)) return below;
+  scratch.clear();
+  for (const double q : cell_quality)
+    if (q < std::numeric_limits<double>::infinity()) scratch.push_back(q);
+  if (scratch.empty()) return below;
+  const std::size_t k = std::min(scratch.size() - 1, static_cast<std::size_t>(worst * static_cast<double>(scratch.size())));
+  std::nth_element(scratch.begin(), scratch.begin() + static_cast<std::ptrdiff_t>(k), scratch.end());
+  return std::min(below, std::nextafter(scratch[k], std::numeric_limits<double>::infinity()));
+}
+
 SmoothCounters Difference(const SmoothCounters& later, const SmoothCounters& earlier) {
   SmoothCounters d;
   for (int k = 0; k < kNumMoveResults; ++k) d.results[k] = later.results[k] - earlier.results[k];
@@ -188,6 +202,8 @@ BasicSmoothSummary<E> SmoothCells(typename E::Mesh& mesh, const BasicSmoothOptio
     throw Error("smoothing: the number of threads must be >= 0, got " +
                 std::to_string(options.threads));
   if (std::isnan(options.focus_below)) throw Error("smoothing: focus_below is NaN");
+  if (!(options.focus_worst >= 0.0 && options.focus_worst <= 1.0))
+    throw Error("smoothing: focus_worst must be in [0, 1]");
   const Clock::time_point start = Clock::now();
   BasicSmoothSummary<E> summary;
   summary.spec = options.spec;
@@ -202,6 +218,7 @@ BasicSmoothSummary<E> SmoothCells(typename E::Mesh& mesh, const BasicSmoothOptio
   summary.interior_vertices = static_cast<Index>(order.size());
   std::vector<double> cell_quality;
   std::vector<double> key;
+  std::vector<double> focus_scratch;
   summary.criterion_minimum_before =
       MovableMinimum<E>(mesh, topology, options.spec.criterion, cell_quality, options.threads);
   summary.criterion_minimum_after = summary.criterion_minimum_before;
@@ -228,14 +245,15 @@ BasicSmoothSummary<E> SmoothCells(typename E::Mesh& mesh, const BasicSmoothOptio
   }
   double previous_minimum = summary.criterion_minimum_before;
   summary.termination = SmoothTermination::kPassesDone;
-  const bool focused = options.focus_below < std::numeric_limits<double>::infinity();
+  const bool focused = options.focus_below < std::numeric_limits<double>::infinity() || options.focus_worst > 0.0;
   std::vector<Index> focus;
   for (int pass = 1; pass <= options.passes; ++pass) {
     // Mesh order is increasing index, which `order` holds until a ranking.
     if (options.order == SmoothOrder::kWorstFirst) RankWorstFirst(topology, cell_quality, order, key);
-    if (focused)
-      SelectBelow<E>(mesh, topology, cell_quality, order, options.focus_below, pass > 1 ? &schedule.moved() : nullptr,
-                     focus);
+    if (focused) {
+      const double below = FocusThreshold(cell_quality, options.focus_below, options.focus_worst, focus_scratch);
+      SelectBelow<E>(mesh, topology, cell_quality, order, below, pass > 1 ? &schedule.moved() : nullptr, focus);
+    }
     const SmoothCounters earlier = schedule.counters();
     const Clock::time_point pass_start = Clock::now();
     // The focus changes from pass to pass, and so must its colouring.

@@ -115,6 +115,11 @@ struct BasicSmoothOptions {
   /// scaled Jacobian for hexes). +infinity: every interior vertex. Lets an
   /// expensive smoother work on the bad cells only, after a cheap one.
   double focus_below = std::numeric_limits<double>::infinity();
+  /// In (0, 1]: a pass also visits only the vertices of the worst fraction
+  /// of the movable cells, ranked before the pass (0.01: the worst 1 %),
+  /// whatever their quality. 0: off. With focus_below, the lower of the two
+  /// thresholds applies.
+  double focus_worst = 0.0;
   /// 0: serial schedule in `order`; N >= 1: coloured schedule on N threads, same result for every N (mesh/smooth/smooth_schedule.h).
   int threads = 0;
   /// Flatness margin of every move: a candidate must leave each incident

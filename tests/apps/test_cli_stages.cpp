@@ -74,8 +74,11 @@ TEST_CASE("the default hex pipeline on a Gmsh all-hex mesh: worst corner up, bou
   const Json opt = Improve(kPlate, (Scratch() / "opt.vtu").string(), "--smooth opt:maxmin-scaled-jacobian");
   const std::string out = (Scratch() / "default.vtu").string();
   const Json def = Improve(kPlate, out, "");
-  REQUIRE(def["smooth"]["stages"].size() == 3);
-  CHECK(def["smooth"]["spec"] == "lap,opt:maxmin-scaled-jacobian,smartlap:maxmin-scaled-jacobian");
+  REQUIRE(def["smooth"]["stages"].size() == 5);
+  CHECK(def["smooth"]["spec"] ==
+        "lap,opt:maxmin-scaled-jacobian,smartlap:maxmin-scaled-jacobian,opt:maxmin-scaled-jacobian,"
+        "smartlap:maxmin-scaled-jacobian");
+  CHECK(def["smooth"]["stages"][3]["focus_worst"] == 0.007);
   const double before = def["before"]["min_scaled_jacobian"].get<double>();
   CHECK(MinSj(def) >= 1.5 * before);
   CHECK(def["after"]["pct_below_0_5"].get<double>() < def["before"]["pct_below_0_5"].get<double>());

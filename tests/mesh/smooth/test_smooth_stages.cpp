@@ -103,8 +103,13 @@ TEST_CASE("the default hex pipeline raises the worst corner and keeps the bounda
     const HexMesh input = mesh;
     const std::vector<char> boundary = mesh.BoundaryVertexFlags();
     const std::vector<HexSmoothSummary> runs = SmoothStages(mesh, DefaultHexSmoothing(1));
-    REQUIRE(runs.size() == 3);
+    REQUIRE(runs.size() == 5);
     CHECK(runs[1].spec.method == SmoothMethod::kOptimize);
+    CHECK(runs[3].spec.method == SmoothMethod::kOptimize);
+    // The worst-fraction stage visits few vertices: 0.7 % of the hexes' vertices at most.
+    for (const auto& p : runs[3].passes) CHECK(p.calls <= static_cast<std::int64_t>(0.007 * 8 * mesh.NumHexes()) + 8);
+    // Issue 20's target for the perturbed and the bent grid (docs/HEX.md).
+    CHECK(ComputeQualityReport(mesh).min_scaled_jacobian >= (bend == 0.0 ? 0.99 : 0.9));
     const HexQualityReport after = ComputeQualityReport(mesh);
     CHECK(after.inverted == 0);
     CHECK(after.min_scaled_jacobian > 2 * ComputeQualityReport(input).min_scaled_jacobian);
