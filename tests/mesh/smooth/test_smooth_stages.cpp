@@ -64,6 +64,30 @@ TEST_CASE("a focused pass visits exactly the interior vertices of the cells belo
   CHECK(s.after.min_scaled_jacobian >= s.before.min_scaled_jacobian);
 }
 
+TEST_CASE("a worst-fraction focus visits the interior vertices of that share of the cells") {
+  HexMesh mesh = Grid(0.4);
+  // The 5 % quantile of the hexes' minimum scaled Jacobian (every hex of
+  // this grid has an interior vertex, so all are movable).
+  std::vector<double> q;
+  for (Index h = 0; h < mesh.NumHexes(); ++h) q.push_back(HexMinScaledJacobian(mesh, h));
+  std::sort(q.begin(), q.end());
+  const std::size_t k = static_cast<std::size_t>(0.05 * static_cast<double>(q.size()));
+  const double t = std::nextafter(q[k], std::numeric_limits<double>::infinity());
+  HexSmoothOptions o = Stage(SmoothMethod::kOptimize, 1);
+  o.focus_worst = 0.05;
+  const std::int64_t expected = VerticesBelow(mesh, t);
+  const HexSmoothSummary s = SmoothMesh(mesh, o);
+  REQUIRE(s.passes.size() == 1);
+  CHECK(s.passes[0].calls == expected);
+  CHECK(expected > 0);
+  CHECK(expected < static_cast<std::int64_t>(s.interior_vertices));
+  // Bad fractions are errors at the API boundary.
+  for (const double bad : {-0.1, 1.5, std::numeric_limits<double>::quiet_NaN()}) {
+    o.focus_worst = bad;
+    CHECK_THROWS_AS(SmoothMesh(mesh, o), Error);
+  }
+}
+
 TEST_CASE("a focus below every cell moves nothing") {
   HexMesh mesh = Grid(0.4);
   const std::vector<Eigen::Vector3d> before = mesh.Points();
