@@ -27,6 +27,7 @@ const char* ToString(GlobalTermination termination) {
     case GlobalTermination::kNoImprovement: return "no_improvement";
     case GlobalTermination::kInfeasibleStart: return "infeasible_start";
     case GlobalTermination::kNothingToMove: return "nothing_to_move";
+    case GlobalTermination::kStopped: return "stopped";
   }
   return "unknown";
 }
@@ -35,7 +36,7 @@ bool FromString(std::string_view name, GlobalTermination* termination) {
   return FromStringAmong(name,
                          {GlobalTermination::kConverged, GlobalTermination::kIterationLimit,
                           GlobalTermination::kNoImprovement, GlobalTermination::kInfeasibleStart,
-                          GlobalTermination::kNothingToMove},
+                          GlobalTermination::kNothingToMove, GlobalTermination::kStopped},
                          termination);
 }
 
@@ -132,11 +133,12 @@ class Barrier final : public ceres::FirstOrderFunction {
 };
 
 /// Counts the accepted iterates at which some corner is not positive by the
-/// exact predicate (Ceres writes each accepted iterate to the parameters).
+/// exact predicate (Ceres writes each accepted iterate to the parameters),
+/// and ends the solve when `stop` (may be null) says stop.
 class ValidityCheck final : public ceres::IterationCallback {
  public:
-  ValidityCheck(const Barrier& barrier, const Corners& corners, const double* x)
-      : barrier_(barrier), corners_(corners), x_(x) {}
+  ValidityCheck(const Barrier& barrier, const Corners& corners, const double* x, StopCheck* stop)
+      : barrier_(barrier), corners_(corners), x_(x), stop_(stop) {}
   ceres::CallbackReturnType operator()(const ceres::IterationSummary&) override {
     for (const Corner& c : corners_.list) {
       if (Orient3d(barrier_.At(x_, c[0]), barrier_.At(x_, c[1]), barrier_.At(x_, c[2]), barrier_.At(x_, c[3])) <= 0) {
@@ -144,15 +146,22 @@ class ValidityCheck final : public ceres::IterationCallback {
         break;
       }
     }
+    if (stop_ != nullptr && stop_->ShouldStop()) {
+      stopped_ = true;
+      return ceres::SOLVER_TERMINATE_SUCCESSFULLY;
+    }
     return ceres::SOLVER_CONTINUE;
   }
   Index invalid() const { return invalid_; }
+  bool stopped() const { return stopped_; }
 
  private:
   const Barrier& barrier_;
   const Corners& corners_;
   const double* x_;
+  StopCheck* stop_;
   Index invalid_ = 0;
+  bool stopped_ = false;
 };
 
 /// The smallest and largest dihedral angle of every tet (radians), for the
@@ -250,7 +259,7 @@ GlobalPassResult Pass(typename E::Mesh& mesh, const SmoothTopology& topology,
   so.logging_type = ceres::SILENT;
   so.minimizer_progress_to_stdout = false;
   so.update_state_every_iteration = true;
-  ValidityCheck check(*barrier, corners, x.data());
+  ValidityCheck check(*barrier, corners, x.data(), options.stop);
   so.callbacks.push_back(&check);
   ceres::GradientProblemSolver::Summary summary;
   ceres::Solve(so, problem, x.data(), &summary);
@@ -294,7 +303,7 @@ GlobalPassResult Pass(typename E::Mesh& mesh, const SmoothTopology& topology,
   }
   if (result.step_kept == 0.0) {
     for (const Index v : free) mesh.SetPoint(v, start[v]);
-    result.termination = GlobalTermination::kNoImprovement;
+    result.termination = check.stopped() ? GlobalTermination::kStopped : GlobalTermination::kNoImprovement;
     return result;
   }
   for (const Index v : free) result.moved += mesh.Point(v) != start[v];
@@ -303,7 +312,8 @@ GlobalPassResult Pass(typename E::Mesh& mesh, const SmoothTopology& topology,
     for (int d = 0; d < 3; ++d) kept[3 * k + d] = mesh.Point(free[k])[d];
   }
   barrier->Evaluate(kept.data(), &result.objective_after, nullptr);
-  result.termination = summary.termination_type == ceres::NO_CONVERGENCE ? GlobalTermination::kIterationLimit
+  result.termination = check.stopped()                                 ? GlobalTermination::kStopped
+                       : summary.termination_type == ceres::NO_CONVERGENCE ? GlobalTermination::kIterationLimit
                                                                           : GlobalTermination::kConverged;
   return result;
 }

@@ -28,10 +28,11 @@ enum class GlobalTermination {
   kNoImprovement,    ///< no fraction of the step kept the criterion's minimum: nothing moved
   kInfeasibleStart,  ///< a corner was flat or inverted at the start (the barrier is infinite)
   kNothingToMove,    ///< no free vertex
+  kStopped,          ///< options.stop said stop during the solve; the step so far was kept (perhaps shortened)
 };
 
 /// Stable name: "converged", "iteration_limit", "no_improvement",
-/// "infeasible_start", "nothing_to_move".
+/// "infeasible_start", "nothing_to_move", "stopped".
 const char* ToString(GlobalTermination termination);
 bool FromString(std::string_view name, GlobalTermination* termination);
 

@@ -162,6 +162,7 @@ BasicSmoothSummary<E> GlobalPasses(typename E::Mesh& mesh, const BasicSmoothOpti
     }
     const Clock::time_point pass_start = Clock::now();
     const GlobalPassResult g = GlobalSmoothPass(mesh, topology, options);
+    if (g.termination == GlobalTermination::kStopped) summary.termination = SmoothTermination::kStopped;
     BasicSmoothPassStats<E> stats;
     stats.seconds = SecondsSince(pass_start);
     stats.pass = pass;
@@ -181,6 +182,7 @@ BasicSmoothSummary<E> GlobalPasses(typename E::Mesh& mesh, const BasicSmoothOpti
     if (on_pass) on_pass(stats);
     const double gain = stats.criterion_minimum - previous_minimum;
     previous_minimum = stats.criterion_minimum;
+    if (summary.termination == SmoothTermination::kStopped) break;
     if (stats.accepted == 0 || gain < options.min_pass_improvement) {
       summary.termination = SmoothTermination::kConverged;
       break;

@@ -13,6 +13,7 @@
 #include "mesh/core/hex_mesh.h"
 #include "mesh/core/tet_mesh.h"
 #include "mesh/generate/hex_grid.h"
+#include "mesh/core/run_limits.h"
 #include "mesh/generate/random_mesh.h"
 #include "mesh/measure/hex_quality_report.h"
 #include "mesh/smooth/global_smooth.h"
@@ -65,7 +66,7 @@ TEST_CASE("global: the spec parses for tets and hexes and round-trips") {
   CHECK(ToString(h) == "global:maxmin-scaled-jacobian");
   for (const GlobalTermination t : {GlobalTermination::kConverged, GlobalTermination::kIterationLimit,
                                     GlobalTermination::kNoImprovement, GlobalTermination::kInfeasibleStart,
-                                    GlobalTermination::kNothingToMove}) {
+                                    GlobalTermination::kNothingToMove, GlobalTermination::kStopped}) {
     GlobalTermination back = GlobalTermination::kNothingToMove;
     CHECK(FromString(ToString(t), &back));
     CHECK(back == t);
@@ -171,4 +172,24 @@ TEST_CASE("global: there is no per-vertex global smoother") {
   const SmoothTopology topology = SmoothTopology::Build(m);
   CHECK_THROWS_WITH(MakeVertexSmoother(Global<SmoothOptions>("global:maxmin-sine"), m, topology),
                     Catch::Contains("no per-vertex smoother"));
+}
+
+TEST_CASE("global: a stop during the solve keeps a valid, never-worse mesh and ends the run") {
+  RandomMeshOptions ro;
+  ro.num_points = 400;
+  ro.seed = 3;
+  const TetMesh input = GenerateRandomMesh(ro);
+  TetMesh m = input;
+  int polls = 0;
+  RunLimits limits;
+  limits.interrupted = [&polls] { return ++polls > 5; };  // the pass's first poll, then 4 iterations
+  StopCheck stop(limits);
+  SmoothOptions o = Global<SmoothOptions>("global:maxmin-sine", 3);
+  o.stop = &stop;
+  const SmoothSummary s = SmoothMesh(m, o);
+  CHECK(s.termination == SmoothTermination::kStopped);
+  REQUIRE(s.passes.size() == 1);
+  CHECK(s.passes.front().counters.solver_iterations <= 5);
+  CHECK(s.criterion_minimum_after >= s.criterion_minimum_before);
+  test::CheckMeshInvariants(input, m);
 }
