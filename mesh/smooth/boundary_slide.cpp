@@ -47,9 +47,7 @@ SlideConstraints SlideConstraints::Build(const TetMesh& mesh, const BoundaryFace
   }
   std::vector<FacetPlane> planes(facets.NumFacets());
   for (int k = 0; k < facets.NumFacets(); ++k) planes[k] = {facets.Normal(k), facets.IsPlanar(k)};
-  std::vector<Eigen::Vector3d> points(n);
-  for (Index v = 0; v < n; ++v) points[v] = mesh.Point(v);
-  return Classify(points, mesh.BoundaryVertexFlags(), hard, polygons, planes, tolerance);
+  return Classify(mesh.Points(), mesh.BoundaryVertexFlags(), hard, polygons, planes, tolerance);
 }
 
 SlideConstraints SlideConstraints::Classify(std::span<const Eigen::Vector3d> points, std::span<const char> boundary,

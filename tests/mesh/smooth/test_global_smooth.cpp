@@ -5,6 +5,8 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <random>
 #include <string>
 
@@ -162,6 +164,33 @@ TEST_CASE("global: hexes on a perturbed grid keep their boundary and are never w
   CHECK(s.after.inverted == 0);
   CHECK(s.criterion_minimum_after >= s.criterion_minimum_before);
   CHECK(s.after.min_scaled_jacobian > s.before.min_scaled_jacobian);
+  const auto flags = input.BoundaryVertexFlags();
+  for (Index v = 0; v < m.NumVertices(); ++v)
+    if (flags[v]) CHECK(m.Point(v) == input.Point(v));
+}
+
+TEST_CASE("global: hexes rotated, scaled by 1e-3, translated and written with 9 digits keep their boundary and are never worse") {
+  HexGridOptions g;
+  g.n = 5;
+  g.perturb = 0.4;
+  g.seed = 7;
+  MeshData d = GenerateHexGrid(g).ToData();
+  const Eigen::Matrix3d r =
+      (Eigen::AngleAxisd(0.3, Vector3d::UnitZ()) * Eigen::AngleAxisd(0.7, Vector3d::UnitX())).toRotationMatrix();
+  for (Vector3d& p : d.points) {
+    p = 1e-3 * (r * p) + Vector3d(1, -2, 0.5);
+    for (int k = 0; k < 3; ++k) {
+      char buffer[32];
+      std::snprintf(buffer, sizeof buffer, "%.9g", p[k]);
+      p[k] = std::strtod(buffer, nullptr);
+    }
+  }
+  const HexMesh input = HexMesh::Build(std::move(d));
+  HexMesh m = input;
+  const HexSmoothSummary s = SmoothMesh(m, Global<HexSmoothOptions>("global:maxmin-scaled-jacobian", 2));
+  CHECK(m.CountInverted() == 0);
+  CHECK(s.counters.Accepted() > 0);
+  CHECK(s.criterion_minimum_after > s.criterion_minimum_before);
   const auto flags = input.BoundaryVertexFlags();
   for (Index v = 0; v < m.NumVertices(); ++v)
     if (flags[v]) CHECK(m.Point(v) == input.Point(v));
