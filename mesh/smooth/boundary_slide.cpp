@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <type_traits>
 #include <tuple>
 
 #include "mesh/core/enum_names.h"
@@ -134,20 +135,14 @@ BoundarySlider::BoundarySlider(const SmoothOptions& options, TetMesh& mesh, cons
       line_solver_(options.solver) {}
 
 MoveResult BoundarySlider::Move(Index v) {
-  MoveResult result = MoveResult::kConstrained;
-  if (constraints_.IsSlidable(v) && topology_.incidence.offsets[v + 1] > topology_.incidence.offsets[v]) {
-    const auto cells = TetElement::Gather(gather_, mesh_, topology_.incidence, v);
-    SmoothPatch patch = TetElement::MakePatch(gather_, cells, spec_.criterion, orient_);
-    // As for interior vertices: the flatness margin only if v's tets meet it now.
-    if (orient_.tolerance != 0.0 && !patch.IsFeasible(mesh_.Point(v)))
-      patch = TetElement::MakePatch(gather_, cells, spec_.criterion, SmoothOrient{0.0});
-    const Eigen::Vector3d& d = constraints_.direction[v];
-    if (constraints_.kind[v] == SlideKind::kSegment) {
-      result = Slide<1>(v, patch, d, line_solver_);
-    } else {
-      result = Slide<2>(v, patch, PlaneBasis(d), plane_solver_);
-    }
-  }
+  const MoveResult result = SlideVertex<TetElement>(
+      v, constraints_, topology_, mesh_, gather_, spec_.criterion, orient_, [&](const auto& patch, const auto& basis) {
+        if constexpr (std::decay_t<decltype(basis)>::ColsAtCompileTime == 1) {
+          return Slide<1>(v, patch, basis, line_solver_);
+        } else {
+          return Slide<2>(v, patch, basis, plane_solver_);
+        }
+      });
   ++counters_.results[static_cast<int>(result)];
   return result;
 }

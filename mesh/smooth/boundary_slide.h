@@ -107,6 +107,25 @@ MoveResult SolveSlide(const Patch& patch, const Eigen::Vector3d& origin, const E
   return MoveResult::kApplied;
 }
 
+/// The move of a boundary vertex that tets and hexes share: if v may slide,
+/// gathers its patch (held to the flatness margin only if v's cells meet it
+/// now, as for interior vertices) and returns slide(patch, basis) with the
+/// segment's 3x1 or the facet's 3x2 basis; kConstrained otherwise.
+template <typename E, typename SlideFn>
+MoveResult SlideVertex(Index v, const SlideConstraints& constraints, const SmoothTopology& topology,
+                       const typename E::Mesh& mesh, VertexPatchGather& gather, typename E::Criterion criterion,
+                       const SmoothOrient& orient, SlideFn&& slide) {
+  if (!constraints.IsSlidable(v) || topology.incidence.offsets[v + 1] <= topology.incidence.offsets[v])
+    return MoveResult::kConstrained;
+  const auto cells = E::Gather(gather, mesh, topology.incidence, v);
+  const bool margin =
+      orient.tolerance == 0.0 || E::MakePatch(gather, cells, criterion, orient).IsFeasible(mesh.Point(v));
+  const typename E::Patch patch = E::MakePatch(gather, cells, criterion, margin ? orient : SmoothOrient{0.0});
+  const Eigen::Vector3d& d = constraints.direction[v];
+  if (constraints.kind[v] == SlideKind::kSegment) return slide(patch, Eigen::Matrix<double, 3, 1>(d));
+  return slide(patch, PlaneBasis(d));
+}
+
 /// Slides boundary vertices of one mesh. Not thread-safe; after warm-up a
 /// move allocates nothing.
 class BoundarySlider {

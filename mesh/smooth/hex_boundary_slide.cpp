@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 #include <numeric>
 #include <tuple>
 
@@ -165,20 +166,14 @@ double HexBoundarySlider::VolumeChange(Index v, const Eigen::Vector3d& from, con
 }
 
 MoveResult HexBoundarySlider::Move(Index v) {
-  MoveResult result = MoveResult::kConstrained;
-  if (constraints_.IsSlidable(v) && topology_.incidence.offsets[v + 1] > topology_.incidence.offsets[v]) {
-    const auto cells = HexElement::Gather(gather_, mesh_, topology_.incidence, v);
-    const bool margin = orient_.tolerance == 0.0 ||
-                        HexElement::MakePatch(gather_, cells, spec_.criterion, orient_).IsFeasible(mesh_.Point(v));
-    // As for interior vertices: the flatness margin only if v's corners meet it now.
-    const Patch patch = HexElement::MakePatch(gather_, cells, spec_.criterion, margin ? orient_ : SmoothOrient{0.0});
-    const Eigen::Vector3d& d = constraints_.direction[v];
-    if (constraints_.kind[v] == SlideKind::kSegment) {
-      result = Slide<1>(v, patch, d, line_solver_);
-    } else {
-      result = Slide<2>(v, patch, PlaneBasis(d), plane_solver_);
-    }
-  }
+  const MoveResult result = SlideVertex<HexElement>(
+      v, constraints_, topology_, mesh_, gather_, spec_.criterion, orient_, [&](const auto& patch, const auto& basis) {
+        if constexpr (std::decay_t<decltype(basis)>::ColsAtCompileTime == 1) {
+          return Slide<1>(v, patch, basis, line_solver_);
+        } else {
+          return Slide<2>(v, patch, basis, plane_solver_);
+        }
+      });
   ++counters_.results[static_cast<int>(result)];
   return result;
 }
