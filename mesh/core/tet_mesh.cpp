@@ -328,6 +328,41 @@ void TetMesh::Compact() {
   tets_.resize(next);
   region_.resize(next);
   adj_.resize(next);
+  RenumberTetReferences(new_index);
+}
+
+void TetMesh::ReorderTets(std::span<const Index> order) {
+  const Index n = NumTetSlots();
+  if (static_cast<Index>(order.size()) != NumTets())
+    throw Error("ReorderTets: the order lists " + std::to_string(order.size()) + " tets, the mesh has " +
+                std::to_string(NumTets()) + " live ones");
+  std::vector<Index> new_index(n, kNoIndex);
+  for (Index i = 0; i < static_cast<Index>(order.size()); ++i) {
+    const Index t = order[i];
+    if (t < 0 || t >= n || !IsLive(t) || new_index[t] != kNoIndex)
+      throw Error("ReorderTets: entry " + std::to_string(i) + " (slot " + std::to_string(t) +
+                  ") is not a live slot listed once");
+    new_index[t] = i;
+  }
+  std::vector<Tet> tets(order.size());
+  std::vector<int> region(order.size());
+  std::vector<std::array<std::int32_t, 4>> adj(order.size());
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    const Index t = order[i];
+    tets[i] = tets_[t];
+    region[i] = region_[t];
+    for (int f = 0; f < 4; ++f) {
+      const std::int32_t a = adj_[t][f];
+      adj[i][f] = a >= 0 ? MakeFaceRef(new_index[FaceTet(a)], FaceCorner(a)) : a;
+    }
+  }
+  tets_ = std::move(tets);
+  region_ = std::move(region);
+  adj_ = std::move(adj);
+  RenumberTetReferences(new_index);
+}
+
+void TetMesh::RenumberTetReferences(const std::vector<Index>& new_index) {
   for (BoundaryFace& b : boundary_)
     b.face = MakeFaceRef(new_index[FaceTet(b.face)], FaceCorner(b.face));
   for (Index& t : vertex_tet_)

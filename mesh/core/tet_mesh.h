@@ -187,6 +187,11 @@ class TetMesh {
 
   /// Removes dead tet slots and renumbers tets (vertices are unchanged).
   void Compact();
+  /// Renumbers the tets: new slot i holds the tet of old slot order[i].
+  /// order must list every live slot exactly once (e.g. SpatialTetOrder);
+  /// dead slots are dropped. Vertices are unchanged. Throws tetopt::Error
+  /// if order is not such a list.
+  void ReorderTets(std::span<const Index> order);
 
   // --- incidence ---------------------------------------------------------
   /// Writes the live tets incident to v to out (cleared first), found by
@@ -223,6 +228,10 @@ class TetMesh {
   std::vector<BoundaryFace> boundary_;
   std::vector<TaggedTriangle> interfaces_;
   std::vector<Index> free_tets_;
+
+  // After tet slot t became new_index[t] (kNoIndex: dropped), points the
+  // boundary faces and the vertices' tets at the new slots.
+  void RenumberTetReferences(const std::vector<Index>& new_index);
 };
 
 /// Compressed vertex-to-tet incidence: the tets of vertex v are

@@ -11,6 +11,7 @@
 #include "mesh/core/error.h"
 #include "mesh/generate/point_location.h"
 #include "mesh/core/predicates.h"
+#include "mesh/core/spatial_order.h"
 
 namespace tetopt {
 namespace {
@@ -67,17 +68,6 @@ void SnapToCube(std::initializer_list<Vector3d> pts, Vector3d& q) {
       if (all) q[axis] = c;
     }
   }
-}
-
-// Interleaves the bits of the three coordinates quantized to 21 bits.
-std::uint64_t MortonKey(const Vector3d& p) {
-  std::uint64_t key = 0;
-  std::uint32_t q[3];
-  for (int k = 0; k < 3; ++k)
-    q[k] = static_cast<std::uint32_t>(std::clamp(p[k], 0.0, 1.0) * ((1u << 21) - 1));
-  for (int bit = 20; bit >= 0; --bit)
-    for (int k = 0; k < 3; ++k) key = (key << 1) | ((q[k] >> bit) & 1u);
-  return key;
 }
 
 class Inserter {

@@ -10,6 +10,7 @@
 #include <utility>
 
 #include "mesh/core/enum_names.h"
+#include "mesh/core/spatial_order.h"
 #include "mesh/improve/lookahead.h"
 #include "mesh/smooth/boundary_slide.h"
 #include "mesh/smooth/vertex_smoother.h"
@@ -95,6 +96,7 @@ ScheduleSummary RunQualitySchedule(TetMesh& mesh, SwapContext& context, const Sc
   // the whole-mesh scans of a round then read one double per tet.
   std::optional<TetQualityCache> own_cache;
   TetQualityCache& cache = options.cache != nullptr ? *options.cache : own_cache.emplace(mesh, quality);
+  if (options.spatial_order) cache.Reorder(mesh, SpatialTetOrder(mesh));
   Standing standing = Measure(cache, threshold);
   summary.worst_before = standing.worst;
   summary.deficit_before = standing.deficit;

@@ -49,6 +49,12 @@ struct ScheduleOptions {
   /// lookahead, a lookahead's new tet, or a vertex sharing a tet with one);
   /// the end pass queues all again.
   bool incremental = true;
+  /// First renumber the tets in Morton order of their centroids
+  /// (mesh/core/spatial_order.h). The worst-first queue jumps across the
+  /// mesh; with neighbours close in memory each jump costs fewer cache
+  /// misses, which is what made a try dearer on bigger meshes. The vertices
+  /// keep their numbers.
+  bool spatial_order = true;
   /// Most rounds.
   int max_rounds = 40;
   /// Iteration limit of each opt:<criterion> solve of the focused smoothing

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <limits>
 #include <sstream>
+#include <utility>
 
 #include "mesh/core/error.h"
 #include "mesh/reconnect/reconnection.h"
@@ -43,6 +44,15 @@ void TetQualityCache::Compact(TetMesh& mesh) {
     if (mesh.IsLive(t)) quality_[next++] = quality_[t];
   quality_.resize(next);
   mesh.Compact();
+}
+
+void TetQualityCache::Reorder(TetMesh& mesh, std::span<const Index> order) {
+  if (&mesh != mesh_) throw Error("TetQualityCache::Reorder: not the cache's mesh");
+  quality_.resize(mesh.NumTetSlots(), kDead);
+  mesh.ReorderTets(order);  // validates order before the entries follow it
+  std::vector<double> reordered(order.size());
+  for (std::size_t i = 0; i < order.size(); ++i) reordered[i] = quality_[order[i]];
+  quality_ = std::move(reordered);
 }
 
 double TetQualityCache::Min() const {

@@ -45,6 +45,9 @@ class TetQualityCache {
   /// the same way, keeping the live slots in order: each entry keeps
   /// following its tet.
   void Compact(TetMesh& mesh);
+  /// Renumbers mesh's tets by TetMesh::ReorderTets(order), the entries with
+  /// them.
+  void Reorder(TetMesh& mesh, std::span<const Index> order);
 
   /// The smallest quality over the live tets (+infinity if none). NaN
   /// qualities are skipped, as std::min(worst, q) skips them.

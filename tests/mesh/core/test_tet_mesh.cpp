@@ -7,6 +7,8 @@
 
 #include "mesh/core/cavity.h"
 #include "mesh/core/error.h"
+#include "mesh/core/predicates.h"
+#include "mesh/core/spatial_order.h"
 #include "mesh/generate/random_mesh.h"
 #include "mesh/core/tet_mesh.h"
 
@@ -217,4 +219,147 @@ TEST_CASE("edge star walk finds exactly the tets containing the edge, in rotatio
   }
   CHECK(closed > 0);
   CHECK(open > 0);
+}
+
+namespace {
+
+// The live tets as sorted vertex quadruples with their regions, and the
+// boundary faces as sorted triangles with their tags: what a renumbering of
+// the tets must keep.
+struct MeshContent {
+  std::vector<std::pair<Tet, int>> tets;
+  std::vector<std::pair<Triangle, int>> boundary;
+  bool operator==(const MeshContent&) const = default;
+};
+
+MeshContent ContentOf(const TetMesh& m) {
+  MeshContent c;
+  for (Index t = 0; t < m.NumTetSlots(); ++t) {
+    if (!m.IsLive(t)) continue;
+    Tet v = m.TetVertices(t);
+    std::sort(v.begin(), v.end());
+    c.tets.emplace_back(v, m.Region(t));
+  }
+  for (Index b = 0; b < m.NumBoundaryFaces(); ++b) {
+    const FaceRef f = m.Boundary(b).face;
+    Triangle tri = m.FaceVertices(FaceTet(f), FaceCorner(f));
+    std::sort(tri.begin(), tri.end());
+    c.boundary.emplace_back(tri, m.Boundary(b).tag);
+  }
+  std::sort(c.tets.begin(), c.tets.end());
+  std::sort(c.boundary.begin(), c.boundary.end());
+  return c;
+}
+
+// Mean distance in slots between face neighbours: how far apart in memory
+// the tets that a walk visits one after the other are.
+double MeanNeighbourSlotDistance(const TetMesh& m) {
+  double sum = 0.0;
+  std::int64_t count = 0;
+  for (Index t = 0; t < m.NumTetSlots(); ++t) {
+    if (!m.IsLive(t)) continue;
+    for (int f = 0; f < 4; ++f) {
+      if (m.IsBoundaryFace(t, f)) continue;
+      sum += std::abs(static_cast<double>(FaceTet(m.Neighbor(t, f)) - t));
+      ++count;
+    }
+  }
+  return sum / static_cast<double>(count);
+}
+
+}  // namespace
+
+TEST_CASE("Morton keys interleave the coordinates' bits, x first", "[spatial]") {
+  CHECK(MortonKey({0.0, 0.0, 0.0}) == 0);
+  CHECK(MortonKey({1.0, 1.0, 1.0}) == (std::uint64_t{1} << 63) - 1);
+  std::uint64_t x_only = 0;
+  for (int bit = 0; bit < 21; ++bit) x_only |= std::uint64_t{4} << (3 * bit);
+  CHECK(MortonKey({1.0, 0.0, 0.0}) == x_only);
+  CHECK(MortonKey({0.0, 1.0, 0.0}) == x_only >> 1);
+  CHECK(MortonKey({0.0, 0.0, 1.0}) == x_only >> 2);
+  CHECK(MortonKey({-3.0, 0.0, 7.0}) == MortonKey({0.0, 0.0, 1.0}));  // clamped
+  // The first octant split is on x: every point with x >= 1/2 comes later.
+  CHECK(MortonKey({0.49, 0.99, 0.99}) < MortonKey({0.51, 0.0, 0.0}));
+}
+
+TEST_CASE("ReorderTets in Morton order keeps the mesh and brings neighbours together", "[spatial]") {
+  RandomMeshOptions o;
+  o.num_points = 2000;
+  TetMesh m = GenerateRandomMesh(o);
+  // Dead slots too, which the renumbering drops: a 2-3 flip of a convex
+  // pair and the 3-2 flip back leave one.
+  bool flipped = false;
+  for (Index t = 0; t < m.NumTetSlots() && !flipped; ++t) {
+    for (int f = 0; f < 4 && !flipped; ++f) {
+      if (m.IsBoundaryFace(t, f)) continue;
+      const Index n = FaceTet(m.Neighbor(t, f));
+      const Tet tv = m.TetVertices(t), nv = m.TetVertices(n);
+      const Index p = tv[f], r = nv[FaceCorner(m.Neighbor(t, f))];
+      const Triangle face = m.FaceVertices(t, f);
+      std::vector<Tet> three;
+      for (int k = 0; k < 3; ++k) three.push_back({p, r, face[k], face[(k + 1) % 3]});
+      const auto positive = [&](const Tet& x) {
+        return Orient3d(m.Point(x[0]), m.Point(x[1]), m.Point(x[2]), m.Point(x[3])) > 0;
+      };
+      if (!std::all_of(three.begin(), three.end(), positive)) continue;
+      const Index pair[] = {t, n};
+      const int region = m.Region(t);
+      std::array<Index, 3> made;
+      REQUIRE(ReplaceTets(m, pair, three, std::vector<int>(3, region), made.data()) == ReplaceResult::kApplied);
+      REQUIRE(ReplaceTets(m, made, std::vector<Tet>{tv, nv}, std::vector<int>(2, region)) ==
+              ReplaceResult::kApplied);
+      flipped = true;
+    }
+  }
+  REQUIRE(flipped);
+  REQUIRE(m.CheckConsistency().empty());
+  REQUIRE(m.NumTets() < m.NumTetSlots());
+  const MeshContent before = ContentOf(m);
+  const double spread_before = MeanNeighbourSlotDistance(m);
+  const Index tets = m.NumTets();
+
+  const std::vector<Index> order = SpatialTetOrder(m);
+  REQUIRE(static_cast<Index>(order.size()) == tets);
+  m.ReorderTets(order);
+  CHECK(m.NumTetSlots() == tets);
+  CHECK(m.NumTets() == tets);
+  CHECK(m.CheckConsistency().empty());
+  CHECK(m.CountNonPositive() == 0);
+  CHECK(ContentOf(m) == before);
+  for (Index w = 0; w < m.NumVertices(); ++w) {
+    const Index t = m.VertexTet(w);
+    REQUIRE(t != kNoIndex);
+    const Tet& tv = m.TetVertices(t);
+    CHECK(std::find(tv.begin(), tv.end(), w) != tv.end());
+  }
+  // In Morton order the slots follow space: face neighbours are near in
+  // memory. The generator's insertion order scatters them.
+  const double spread_after = MeanNeighbourSlotDistance(m);
+  INFO("mean neighbour distance in slots: " << spread_before << " -> " << spread_after);
+  CHECK(spread_after < 0.25 * spread_before);
+  // A second sort finds the order already made.
+  const std::vector<Index> again = SpatialTetOrder(m);
+  for (Index i = 0; i < tets; ++i) CHECK(again[i] == i);
+}
+
+TEST_CASE("ReorderTets refuses an order that is not a list of the live slots", "[spatial]") {
+  TetMesh m = TetMesh::Build(UnitCubeData());
+  const std::string before = m.CheckConsistency();
+  const auto refused = [&](std::vector<Index> order) {
+    try {
+      m.ReorderTets(order);
+    } catch (const Error& e) {
+      return std::string(e.what()).find("ReorderTets") != std::string::npos;
+    }
+    return false;
+  };
+  CHECK(refused({0, 1, 2, 3, 4}));         // too short
+  CHECK(refused({0, 1, 2, 3, 4, 4}));      // a slot twice
+  CHECK(refused({0, 1, 2, 3, 4, 6}));      // out of range
+  CHECK(refused({0, 1, 2, 3, 4, -1}));     // negative
+  CHECK(m.CheckConsistency() == before);   // untouched
+  CHECK(m.NumTets() == 6);
+  m.ReorderTets(std::vector<Index>{5, 4, 3, 2, 1, 0});
+  CHECK(m.CheckConsistency().empty());
+  CHECK(m.CountNonPositive() == 0);
 }

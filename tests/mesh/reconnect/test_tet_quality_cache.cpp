@@ -6,9 +6,11 @@
 // exactly as one that evaluates every tet itself.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <limits>
 #include <vector>
 
+#include "mesh/core/spatial_order.h"
 #include "mesh/improve/improve.h"
 #include "mesh/improve/lookahead.h"
 #include "mesh/improve/quality_schedule.h"
@@ -27,6 +29,18 @@ bool SameTets(const TetMesh& a, const TetMesh& b) {
   for (Index t = 0; t < a.NumTetSlots(); ++t)
     if (a.TetVertices(t) != b.TetVertices(t)) return false;
   return true;
+}
+
+// The same live tets, in any slots.
+bool SameTetSet(const TetMesh& a, const TetMesh& b) {
+  const auto live = [](const TetMesh& m) {
+    std::vector<Tet> tets;
+    for (Index t = 0; t < m.NumTetSlots(); ++t)
+      if (m.IsLive(t)) tets.push_back(m.TetVertices(t));
+    std::sort(tets.begin(), tets.end());
+    return tets;
+  };
+  return live(a) == live(b);
 }
 
 }  // namespace
@@ -81,6 +95,10 @@ TEST_CASE("a reconnection pass keeps its cache valid and decides as without one"
     CHECK(cached.NumTets() == cached.NumTetSlots());
     CHECK(cache.CheckConsistency().empty());
     CHECK(cache.Min() == sc.worst_after);
+    // So does a renumbering in space, which leaves the same tets.
+    cache.Reorder(cached, SpatialTetOrder(cached));
+    CHECK(cache.CheckConsistency().empty());
+    CHECK(SameTetSet(cached, plain));
   }
 }
 
@@ -111,11 +129,15 @@ TEST_CASE("after a whole schedule the cache equals a fresh evaluation", "[reconn
   for (const test::CorpusMesh& c : corpus) {
     for (const BoundaryMode boundary : {BoundaryMode::kFixed, BoundaryMode::kSlide}) {
       for (const bool custom : {false, true}) {
-        INFO(c.name << ", boundary " << ToString(boundary) << (custom ? ", a user measure" : ""));
+        // The spatial renumbering runs by default; once without it.
+        const bool spatial = !(custom && boundary == BoundaryMode::kSlide);
+        INFO(c.name << ", boundary " << ToString(boundary) << (custom ? ", a user measure" : "")
+                    << (spatial ? "" : ", tets in input order"));
         TetMesh m = c.mesh;
         SwapContext context(m);
         ScheduleOptions o = AggressiveOptions().schedule_options;
         o.boundary = boundary;
+        o.spatial_order = spatial;
         if (custom) {
           o.reconnect.rules.quality = quality::TetQuality::FromMeasure(measure);
           o.reconnect.threshold = 0.6;
