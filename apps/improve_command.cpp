@@ -156,6 +156,7 @@ Json ScheduleJson(const ImproveArgs& a, const ScheduleSummary& s) {
   j["lookahead_passes"] = s.lookahead_passes;
   j["lookahead_applied"] = s.lookahead_applied;
   j["lookahead_smoothing_calls"] = s.lookahead_smoothing_calls;
+  j["spatial_order"] = a.schedule.spatial_order;
   j["seconds"] = s.seconds;
   Json rounds = Json::array();
   for (const ScheduleRound& r : s.rounds) {
@@ -486,6 +487,10 @@ void AddImproveOptions(CLI::App* cmd, ImproveArgs* args) {
                   "(0: at stalls only)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
+  cmd->add_option("--schedule-spatial-order", args->schedule.spatial_order,
+                  "Renumber the tets in Morton order before the schedule, so that a worst-first jump "
+                  "costs fewer cache misses (true or false; false keeps the slot order of the swaps)")
+      ->capture_default_str();
   cmd->add_option("--threads", args->threads,
                   "Threads of smoothing and the quality reports (0: one per core); vertices are "
                   "coloured so that every thread count gives the same mesh");
@@ -504,7 +509,7 @@ void AddImproveOptions(CLI::App* cmd, ImproveArgs* args) {
 void NoteScheduleFlags(const CLI::App& cmd, ImproveArgs* args) {
   for (const char* flag : {"--quality", "--schedule-threshold", "--schedule-margin", "--schedule-window",
                            "--schedule-rounds", "--schedule-budget", "--schedule-sweeps", "--schedule-iterations",
-                           "--schedule-lookahead", "--schedule-round-lookahead"}) {
+                           "--schedule-lookahead", "--schedule-round-lookahead", "--schedule-spatial-order"}) {
     if (cmd.count(flag) > 0 && args->schedule_flag.empty()) args->schedule_flag = flag;
   }
 }

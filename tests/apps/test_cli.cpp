@@ -222,6 +222,19 @@ TEST_CASE("improve --preset aggressive runs the schedule and beats the paper's p
                          " --preset aggressive --schedule-lookahead 0 --threads 1 --json -");
   REQUIRE(off.status == 0);
   CHECK(nlohmann::json::parse(off.out)["schedule"]["lookahead_passes"] == 0);
+  // The tets in the swaps' slot order instead of Morton order: the same
+  // guarantees, and the report says which.
+  CHECK(j["schedule"]["spatial_order"] == true);
+  const Run unsorted = Tetopt("improve " + node + " -o " + (dir / "house2_unsorted.mesh").string() +
+                              " --preset aggressive --schedule-spatial-order false --threads 1 --json -");
+  INFO(unsorted.err);
+  REQUIRE(unsorted.status == 0);
+  const auto u = nlohmann::json::parse(unsorted.out);
+  CHECK(u["schedule"]["spatial_order"] == false);
+  CHECK(u["after"]["inverted"] == 0);
+  CHECK(u["after"]["vertices"] == before["vertices"]);
+  CHECK(u["after"]["volume"].get<double>() == Approx(before["volume"].get<double>()).epsilon(1e-12));
+  CHECK(u["schedule"]["worst_after"].get<double>() >= u["schedule"]["worst_before"].get<double>());
   CHECK(j["swap"]["sequence"] == nlohmann::json::array({"insphere", "minmax"}));
   CHECK(after["min_dihedral"].get<double>() >= p["after"]["min_dihedral"].get<double>());
   CHECK(after["max_dihedral"].get<double>() <= before["max_dihedral"].get<double>());
@@ -244,6 +257,7 @@ TEST_CASE("bad presets and decision criteria are one-line errors") {
                                   "--preset aggressive --schedule-window 0", "--preset aggressive --schedule-threshold nan",
                                   "--preset aggressive --schedule-lookahead -1", "--schedule-lookahead 4",
                                   "--preset aggressive --schedule-round-lookahead -1", "--schedule-round-lookahead 4",
+                                  "--schedule-spatial-order false", "--preset aggressive --schedule-spatial-order maybe",
                                   "--coplanar-tolerance 1", "--coplanar-tolerance -1e-9",
                                   "--smooth ceres:maxmin-sine --sharpness 0"}) {
     const Run r = Tetopt("improve " + mesh.string() + " -o " + out.string() + " " + flags);
