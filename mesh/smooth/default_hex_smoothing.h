@@ -7,7 +7,7 @@
 // vertex) on the vertices of the hexes below 0.25; three smart Laplacian
 // passes, which take Laplacian moves wherever they lower no local minimum;
 // eight minimax passes on the worst 0.7 % of the hexes, whatever their
-// quality; three smart Laplacian passes again.
+// quality; one smart Laplacian pass again.
 #pragma once
 
 #include <vector>

@@ -11,6 +11,7 @@
 #include "mesh/core/spatial_order.h"
 #include "mesh/generate/random_mesh.h"
 #include "mesh/core/tet_mesh.h"
+#include "placement.h"
 
 using namespace tetopt;
 
@@ -362,4 +363,30 @@ TEST_CASE("ReorderTets refuses an order that is not a list of the live slots", "
   m.ReorderTets(std::vector<Index>{5, 4, 3, 2, 1, 0});
   CHECK(m.CheckConsistency().empty());
   CHECK(m.CountNonPositive() == 0);
+}
+
+TEST_CASE("the Morton order follows space on rotated, translated and scaled copies", "[spatial][placement]") {
+  RandomMeshOptions o;
+  o.num_points = 2000;
+  const TetMesh unmoved = GenerateRandomMesh(o);
+  // Far from the origin, or small: the order scales by the bounding box,
+  // so the curve still resolves the mesh.
+  for (const auto& [name, placed] :
+       {std::pair{"rotated, 9 digits", test::Placed(unmoved, test::TiltedRotation(), Eigen::Vector3d::Zero(), 1.0, 9)},
+        std::pair{"translated by 1e3, 17 digits",
+                  test::Placed(unmoved, Eigen::Matrix3d::Identity(), {1000.0, -2000.0, 500.0}, 1.0, 17)},
+        std::pair{"scaled by 1e-3, 9 digits",
+                  test::Placed(unmoved, Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero(), 1e-3, 9)}}) {
+    INFO(name);
+    TetMesh m = placed;
+    const MeshContent before = ContentOf(m);
+    const double spread_before = MeanNeighbourSlotDistance(m);
+    m.ReorderTets(SpatialTetOrder(m));
+    CHECK(m.CheckConsistency().empty());
+    CHECK(m.CountNonPositive() == 0);
+    CHECK(ContentOf(m) == before);
+    const double spread_after = MeanNeighbourSlotDistance(m);
+    INFO("mean neighbour distance in slots: " << spread_before << " -> " << spread_after);
+    CHECK(spread_after < 0.25 * spread_before);
+  }
 }

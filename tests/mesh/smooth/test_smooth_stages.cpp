@@ -3,8 +3,12 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <limits>
 #include <vector>
+
+#include <Eigen/Geometry>
 
 #include "mesh/core/error.h"
 #include "mesh/core/hex_mesh.h"
@@ -144,5 +148,45 @@ TEST_CASE("the default hex pipeline raises the worst corner and keeps the bounda
     HexMesh opt = input;
     SmoothMesh(opt, Stage(SmoothMethod::kOptimize, 6));
     CHECK(after.min_scaled_jacobian > ComputeQualityReport(opt).min_scaled_jacobian);
+  }
+}
+
+TEST_CASE("the default hex pipeline gives the same figures on rotated, translated and scaled copies", "[placement]") {
+  const HexMesh unmoved = Grid(0.4);
+  HexMesh reference = unmoved;
+  SmoothStages(reference, DefaultHexSmoothing(1));
+  const double reference_min = ComputeQualityReport(reference).min_scaled_jacobian;
+  const Eigen::Matrix3d tilt =
+      (Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitX()))
+          .toRotationMatrix();
+  struct Placement {
+    const char* name;
+    double scale;
+    Eigen::Vector3d shift;
+    int digits;
+  };
+  for (const Placement& p : {Placement{"rotated, 17 digits", 1.0, Eigen::Vector3d::Zero(), 17},
+                             Placement{"rotated, scaled by 1e-3, translated, 9 digits", 1e-3, {1.0, -2.0, 0.5}, 9}}) {
+    INFO(p.name);
+    MeshData d = unmoved.ToData();
+    for (Eigen::Vector3d& x : d.points) {
+      x = p.scale * (tilt * x) + p.shift;
+      for (int k = 0; k < 3; ++k) {
+        char text[40];
+        std::snprintf(text, sizeof text, "%.*e", p.digits - 1, x[k]);
+        x[k] = std::strtod(text, nullptr);
+      }
+    }
+    const HexMesh input = HexMesh::Build(std::move(d));
+    const std::vector<char> boundary = input.BoundaryVertexFlags();
+    HexMesh mesh = input;
+    SmoothStages(mesh, DefaultHexSmoothing(1));
+    const HexQualityReport after = ComputeQualityReport(mesh);
+    CHECK(after.inverted == 0);
+    CHECK(after.min_scaled_jacobian >= ComputeQualityReport(input).min_scaled_jacobian);
+    CHECK(after.min_scaled_jacobian >= 0.99);  // issue 20's target, as unmoved
+    CHECK(after.min_scaled_jacobian == Approx(reference_min).margin(1e-3));
+    for (Index v = 0; v < mesh.NumVertices(); ++v)
+      if (boundary[v]) CHECK(mesh.Point(v) == input.Point(v));
   }
 }
